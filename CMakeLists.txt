@@ -1,0 +1,73 @@
+cmake_minimum_required(VERSION 3.20)
+project(hybrid VERSION 0.1.0 LANGUAGES CXX)
+
+# Only build tests, tools and examples when hybrid is the top-level project,
+# so that add_subdirectory(hybrid) in a user's tree adds nothing but the target.
+set(HYBRID_MAIN_PROJECT OFF)
+if(CMAKE_CURRENT_SOURCE_DIR STREQUAL CMAKE_SOURCE_DIR)
+  set(HYBRID_MAIN_PROJECT ON)
+endif()
+
+option(HYBRID_BUILD_TESTS "Build the tests" ${HYBRID_MAIN_PROJECT})
+option(HYBRID_BUILD_TOOLS "Build the command-line tools and examples" ${HYBRID_MAIN_PROJECT})
+option(HYBRID_WERROR "Treat warnings as errors" OFF)
+option(HYBRID_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Boost 1.74 REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+
+add_library(hybrid INTERFACE)
+add_library(hybrid::hybrid ALIAS hybrid)
+target_compile_features(hybrid INTERFACE cxx_std_20)
+target_include_directories(hybrid INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(hybrid INTERFACE Boost::headers Eigen3::Eigen)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS hybrid EXPORT hybridTargets)
+install(EXPORT hybridTargets NAMESPACE hybrid:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybrid)
+configure_package_config_file(cmake/hybridConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/hybridConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybrid)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hybridConfigVersion.cmake
+  COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hybridConfig.cmake
+              ${CMAKE_CURRENT_BINARY_DIR}/hybridConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybrid)
+
+if(NOT HYBRID_MAIN_PROJECT)
+  return()
+endif()
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+# Settings for the project's own targets (never pushed onto consumers).
+add_library(hybrid_dev INTERFACE)
+target_link_libraries(hybrid_dev INTERFACE hybrid::hybrid)
+target_compile_options(hybrid_dev INTERFACE -Wall -Wextra -Wpedantic)
+if(HYBRID_WERROR)
+  target_compile_options(hybrid_dev INTERFACE -Werror)
+endif()
+if(HYBRID_SANITIZE)
+  target_compile_options(hybrid_dev INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  target_link_options(hybrid_dev INTERFACE -fsanitize=address,undefined)
+endif()
+
+# The shared reference material (instances, CNF corpus) sits beside the repository.
+set(HYBRID_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Reference material")
+
+find_package(nlohmann_json 3 REQUIRED)
+
+if(HYBRID_BUILD_TOOLS)
+  add_subdirectory(examples)
+  add_subdirectory(tools)
+endif()
+if(HYBRID_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
