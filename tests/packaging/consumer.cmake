@@ -1,0 +1,37 @@
+# Builds the consumer project from scratch and runs it (cmake -P, driven by ctest).
+#   MODE=find_package      install this project's build tree into a prefix, then
+#                          find_package(hybrid CONFIG REQUIRED) with CMAKE_PREFIX_PATH
+#   MODE=add_subdirectory  add_subdirectory(<hybrid source dir>) from the consumer
+# Also: HYBRID_SOURCE_DIR, HYBRID_BINARY_DIR, CONSUMER_SOURCE_DIR, WORK_DIR, GENERATOR,
+# CXX_COMPILER.
+cmake_minimum_required(VERSION 3.20)
+
+function(run)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE status)
+  if(NOT status EQUAL 0)
+    string(REPLACE ";" " " command "${ARGN}")
+    message(FATAL_ERROR "failed (${status}): ${command}")
+  endif()
+endfunction()
+
+file(REMOVE_RECURSE ${WORK_DIR})
+set(consumer_options -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release)
+if(MODE STREQUAL "find_package")
+  run(${CMAKE_COMMAND} --install ${HYBRID_BINARY_DIR} --prefix ${WORK_DIR}/prefix)
+  list(APPEND consumer_options -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
+elseif(MODE STREQUAL "add_subdirectory")
+  list(APPEND consumer_options -DHYBRID_SOURCE_DIR=${HYBRID_SOURCE_DIR})
+else()
+  message(FATAL_ERROR "MODE must be find_package or add_subdirectory, not '${MODE}'")
+endif()
+
+run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${WORK_DIR}/build -G ${GENERATOR}
+    -DHYBRID_CONSUMER_MODE=${MODE} ${consumer_options})
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+
+execute_process(COMMAND ${WORK_DIR}/build/hybrid_consumer
+  RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
+message(STATUS "hybrid_consumer: ${output}")
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "hybrid_consumer exited with ${status}")
+endif()
