@@ -13,7 +13,8 @@ main_args=(../shared/cnf/rand3-100-1.cnf)
 
 build_dir=${BUILD_DIR:-build}
 BUILD_DIR=$build_dir scripts/configure.sh >&2
-if ! cmake --build "$build_dir" --target help | grep -qE "(^|[ .])$main_tool(:|$)"; then
+targets=$(cmake --build "$build_dir" --target help)
+if ! grep -qE "(^|[ .])$main_tool(:|\$)" <<<"$targets"; then
   echo "run.sh: the build has no target '$main_tool' (tools/ does not define it yet)" >&2
   exit 1
 fi
