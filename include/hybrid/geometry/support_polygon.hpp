@@ -5,6 +5,9 @@
 #include <array>
 #include <cstddef>
 #include <span>
+#include <string>
+
+#include <hybrid/error.hpp>
 
 // Boost 1.74's Boost.Math (pulled in by Boost.Geometry) includes a header that Boost
 // itself deprecated; silence that note for these includes only.
@@ -51,10 +54,14 @@ inline double cross(const std::array<double, 2>& o, const std::array<double, 2>&
 /// Whether `point` lies strictly inside the convex hull of `feet`: Boost.Geometry
 /// `convex_hull`, then `within` (the boundary does not count). A hull without interior —
 /// fewer than three points, or all of them collinear (duplicates included) — contains
-/// nothing, so the answer is false. At most `max_support_points` feet.
+/// nothing, so the answer is false. More than `max_support_points` feet is a
+/// `hybrid::usage_error`.
 inline bool strictly_inside_support(std::span<const std::array<double, 2>> feet,
                                     std::array<double, 2> point) {
-    if (feet.size() < 3 || feet.size() > max_support_points)
+    if (feet.size() > max_support_points)
+        throw hybrid::usage_error("strictly_inside_support: " + std::to_string(feet.size()) +
+                                  " points, at most " + std::to_string(max_support_points));
+    if (feet.size() < 3)
         return false;
     // Boost.Geometry's hull of collinear points is a degenerate ring whose `within`
     // answer is not what "no interior" means, so decide that case here, exactly.

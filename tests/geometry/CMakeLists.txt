@@ -1,0 +1,3 @@
+hybrid_add_test(geometry_segment_distance segment_distance.cpp)
+hybrid_add_test(geometry_two_link_ik two_link_ik.cpp)
+hybrid_add_test(geometry_support_polygon support_polygon.cpp)
