@@ -1,0 +1,104 @@
+#pragma once
+// The manipulation domain's two low-level checks (shared/domains/manipulation.md), per
+// input and as one batch computing the whole input space for Pre.
+#include <cstdint>
+#include <optional>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include <hybrid/geometry/segment_distance.hpp>
+#include <hybrid/geometry/two_link_ik.hpp>
+
+#include "instance.hpp"
+
+namespace manipulation {
+
+/// One arm placed by elbow-up inverse kinematics: links shoulder–elbow and elbow–hand.
+struct arm_pose {
+    Eigen::Vector3d shoulder, elbow, hand;
+};
+
+/// Robot `r`'s arm with its end effector over cell `c`, or nullopt when unreachable.
+inline std::optional<arm_pose> reach(const instance& in, int r, cell c) {
+    const Eigen::Vector3d& s = in.robots[r].shoulder;
+    const Eigen::Vector3d p = in.point(c);
+    const auto elbow = hybrid::geometry::elbow_up(s, p, in.geo.upper_arm, in.geo.forearm);
+    if (!elbow)
+        return std::nullopt;
+    return arm_pose{s, *elbow, p};
+}
+
+/// Whether two placed arms keep every pair of links (one from each) more than
+/// 2·link_radius apart.
+inline bool arms_clear(const arm_pose& a, const arm_pose& b, double link_radius) {
+    using hybrid::geometry::segment_distance;
+    const double clearance = 2 * link_radius;
+    return segment_distance(a.shoulder, a.elbow, b.shoulder, b.elbow) > clearance &&
+           segment_distance(a.shoulder, a.elbow, b.elbow, b.hand) > clearance &&
+           segment_distance(a.elbow, a.hand, b.shoulder, b.elbow) > clearance &&
+           segment_distance(a.elbow, a.hand, b.elbow, b.hand) > clearance;
+}
+
+/// Whether the rod on segment a–b keeps more than rod_radius + radius from `o`'s axis.
+inline bool rod_clear_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double rod_radius,
+                         const obstacle& o) {
+    return hybrid::geometry::segment_distance(a, b, o.p, o.q) > rod_radius + o.radius;
+}
+
+/// L_rob: both end effectors reachable (robot 0 over `ee0`, robot 1 over `ee1`) and the
+/// two arms clear of each other.
+inline bool robots_clear(const instance& in, cell ee0, cell ee1) {
+    const auto a = reach(in, 0, ee0);
+    if (!a)
+        return false;
+    const auto b = reach(in, 1, ee1);
+    return b && arms_clear(*a, *b, in.geo.link_radius);
+}
+
+/// L_pay: the rod from cell `a` to cell `b` clear of every obstacle.
+inline bool payload_clear(const instance& in, cell a, cell b) {
+    const Eigen::Vector3d pa = in.point(a), pb = in.point(b);
+    for (const obstacle& o : in.obstacles)
+        if (!rod_clear_of(pa, pb, in.geo.rod_radius, o))
+            return false;
+    return true;
+}
+
+/// The whole input space of both checks: `rob[index(ee0) * cells() + index(ee1)]` is
+/// robots_clear(ee0, ee1) and `pay[index(a) * cells() + index(b)]` is payload_clear(a, b),
+/// 1 or 0. In x-major index order this is the line order of shared/instances/tables.
+struct check_tables {
+    std::vector<std::uint8_t> rob, pay;
+};
+
+/// Both tables in one pass, 2·(W·H)² inputs. Each arm's inverse kinematics and each
+/// cell's point are computed once per cell, not once per pair; the per-pair work is the
+/// same arithmetic as robots_clear / payload_clear, so the answers are identical.
+inline check_tables precompute_tables(const instance& in) {
+    const int n = in.cells();
+    std::vector<std::optional<arm_pose>> arm0(n), arm1(n);
+    std::vector<Eigen::Vector3d> points(n);
+    for (int i = 0; i < n; ++i) {
+        const cell c = in.cell_at(i);
+        arm0[i] = reach(in, 0, c);
+        arm1[i] = reach(in, 1, c);
+        points[i] = in.point(c);
+    }
+    check_tables t;
+    t.rob.resize(std::size_t(n) * n);
+    t.pay.resize(std::size_t(n) * n);
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < n; ++k) {
+            const std::size_t at = std::size_t(i) * n + k;
+            t.rob[at] = arm0[i] && arm1[k] && arms_clear(*arm0[i], *arm1[k], in.geo.link_radius);
+            bool clear = true;
+            for (const obstacle& o : in.obstacles)
+                if (!(clear = rod_clear_of(points[i], points[k], in.geo.rod_radius, o)))
+                    break;
+            t.pay[at] = clear;
+        }
+    return t;
+}
+
+} // namespace manipulation
