@@ -1,0 +1,200 @@
+#pragma once
+// Lowering a ground problem and a makespan to clauses (Kautz & Selman's
+// planning as satisfiability, with explanatory frame axioms):
+//   state t    — the atoms of S_t, exactly-one per functional fluent (ladder),
+//                the invariants;
+//   step t     — the actions of step t, their preconditions and step rules,
+//                effects into S_{t+1}, and the frame axioms derived from the
+//                effects: an atom changes only when an effect that makes the
+//                change fires.
+// Every auxiliary variable is defined exactly, so a model is fixed by its
+// action variables and model counts are plan counts. The formula grows step by
+// step (extend_to); the goal is added at a makespan, permanently or under an
+// activation literal for the incremental horizon.
+#include <cstdint>
+#include <map>
+#include <span>
+#include <vector>
+
+#include "../error.hpp"
+#include "../model/ground.hpp"
+#include "../model/plan.hpp"
+#include "cardinality.hpp"
+
+namespace hybrid::encode {
+
+class encoder {
+public:
+    explicit encoder(const model::ground_problem& g) : g_(&g), makes_true_(g.num_atoms), makes_false_(g.num_atoms) {
+        in_group_.assign(g.num_atoms, 0);
+        for (const auto& grp : g.groups)
+            for (int v = 0; v < grp.size; ++v) in_group_[grp.first + v] = 1;
+        for (std::size_t e = 0; e < g.effects.size(); ++e) {
+            const auto& eff = g.effects[e];
+            if (eff.target.negated && in_group_[eff.target.index])
+                throw usage_error("effect of " + g.action_names[eff.action] + " makes " +
+                                  g.atom_names[eff.target.index] +
+                                  " false: a functional fluent changes by getting a new value");
+            (eff.target.negated ? makes_false_ : makes_true_)[eff.target.index].push_back(static_cast<std::int32_t>(e));
+        }
+    }
+
+    const model::ground_problem& problem() const { return *g_; }
+    /// Number of steps encoded so far (states 0..steps()).
+    int steps() const { return static_cast<int>(action_base_.size()); }
+
+    sat::var state_var(int t, std::int32_t atom) const { return state_base_[t] + atom; }
+    sat::var action_var(int t, std::int32_t a) const { return action_base_[t] + a; }
+    sat::lit state_lit(int t, model::literal l) const { return sat::lit::make(state_var(t, l.index), l.negated); }
+
+    /// Grows the formula to states 0..n and steps 0..n-1.
+    template <clause_sink S> void extend_to(S& s, int n) {
+        if (state_base_.empty()) add_state(s, 0);
+        while (steps() < n) {
+            add_state(s, steps() + 1);
+            add_step(s, steps());
+        }
+    }
+
+    /// Adds the goal on S_n for good (fixed makespan).
+    template <clause_sink S> void add_goal(S& s, int n) {
+        extend_to(s, n);
+        for (const auto& c : g_->goal) add_state_clause(s, n, c, sat::no_lit);
+    }
+
+    /// The literal that, assumed, asks for the goal on S_n (incremental horizon).
+    template <clause_sink S> sat::lit goal_activation(S& s, int n) {
+        extend_to(s, n);
+        auto it = activation_.find(n);
+        if (it != activation_.end()) return it->second;
+        sat::lit act = sat::lit::positive(s.new_var());
+        for (const auto& c : g_->goal) add_state_clause(s, n, c, act);
+        activation_.emplace(n, act);
+        return act;
+    }
+
+    /// The plan of makespan n in a model (value: var -> bool).
+    template <class Value> plan extract(const Value& value, int n) const {
+        plan p;
+        p.steps.resize(n);
+        for (int t = 0; t < n; ++t)
+            for (std::int32_t a = 0; a < g_->num_actions; ++a)
+                if (value(action_var(t, a))) p.steps[t].push_back(a);
+        return p;
+    }
+
+    /// A clause that every plan but p satisfies: at some step, an action of p
+    /// is missing, or the step has more actions than p's.
+    template <clause_sink S> std::vector<sat::lit> blocking_clause(S& s, const plan& p) {
+        std::vector<sat::lit> c;
+        for (int t = 0; t < static_cast<int>(p.steps.size()); ++t) {
+            for (auto a : p.steps[t]) c.push_back(sat::lit::negative(action_var(t, a)));
+            c.push_back(counter(t).at_least(s, p.steps[t].size() + 1));
+        }
+        return c;
+    }
+
+private:
+    at_least_counter& counter(int t) {
+        while (static_cast<int>(counters_.size()) <= t) {
+            int u = static_cast<int>(counters_.size());
+            std::vector<sat::lit> x;
+            for (std::int32_t a = 0; a < g_->num_actions; ++a)
+                if (g_->enabled[a]) x.push_back(sat::lit::positive(action_var(u, a)));
+            counters_.emplace_back(std::move(x));
+        }
+        return counters_[t];
+    }
+
+    template <clause_sink S> sat::var fresh_block(S& s, std::int32_t n) {
+        sat::var first = s.new_var();
+        for (std::int32_t k = 1; k < n; ++k) s.new_var();
+        return first;
+    }
+
+    template <clause_sink S>
+    void add_state_clause(S& s, int t, const std::vector<model::literal>& c, sat::lit activation) {
+        std::vector<sat::lit> out;
+        if (activation != sat::no_lit) out.push_back(~activation);
+        for (auto l : c) out.push_back(state_lit(t, l));
+        s.add_clause(out);
+    }
+
+    template <clause_sink S> void add_state(S& s, int t) {
+        state_base_.push_back(fresh_block(s, g_->num_atoms));
+        std::vector<sat::lit> x;
+        if (t == 0) {
+            for (std::int32_t a = 0; a < g_->num_atoms; ++a) clause(s, {sat::lit::make(state_var(0, a), !g_->initial[a])});
+        } else {
+            for (const auto& grp : g_->groups) {
+                x.clear();
+                for (int v = 0; v < grp.size; ++v) x.push_back(sat::lit::positive(state_var(t, grp.first + v)));
+                clause(s, {ladder(s, x, true)});
+            }
+        }
+        for (const auto& c : g_->invariants) add_state_clause(s, t, c, sat::no_lit);
+        for (const auto& amo : g_->state_at_most_one) {
+            x.clear();
+            for (auto l : amo) x.push_back(state_lit(t, l));
+            ladder(s, x, true);
+        }
+    }
+
+    sat::lit frame_lit(int t, model::literal l) const {
+        return l.index >= g_->num_atoms ? sat::lit::make(action_var(t, l.index - g_->num_atoms), l.negated)
+                                        : state_lit(t, l);
+    }
+
+    // Step t: actions of step t, from S_t to S_{t+1} (both states exist).
+    template <clause_sink S> void add_step(S& s, int t) {
+        action_base_.push_back(fresh_block(s, g_->num_actions));
+        for (std::int32_t a = 0; a < g_->num_actions; ++a)
+            if (!g_->enabled[a]) clause(s, {sat::lit::negative(action_var(t, a))});
+        std::vector<sat::lit> c;
+        for (const auto& pc : g_->step_clauses) {
+            c.clear();
+            for (auto l : pc) c.push_back(frame_lit(t, l));
+            s.add_clause(c);
+        }
+        // Step rules on action groups.
+        std::vector<sat::lit> some(g_->action_groups.size());
+        for (std::size_t k = 0; k < g_->action_groups.size(); ++k) {
+            const auto& grp = g_->action_groups[k];
+            c.clear();
+            for (auto a : grp.actions) c.push_back(sat::lit::positive(action_var(t, a)));
+            some[k] = ladder(s, c, grp.at_most_one);
+            if (grp.at_least_one) clause(s, {some[k]});
+        }
+        for (auto [a, b] : g_->exclusive_groups) clause(s, {~some[a], ~some[b]});
+        // Effects, each with its firing literal.
+        std::vector<sat::lit> fires(g_->effects.size());
+        for (std::size_t e = 0; e < g_->effects.size(); ++e) {
+            const auto& eff = g_->effects[e];
+            c.assign(1, sat::lit::positive(action_var(t, eff.action)));
+            for (auto l : eff.conditions) c.push_back(state_lit(t, l));
+            fires[e] = conjunction(s, c);
+            clause(s, {~fires[e], state_lit(t + 1, eff.target)});
+        }
+        // Explanatory frame axioms. A functional fluent needs only the positive
+        // ones: its exactly-one turns the old value off.
+        for (std::int32_t p = 0; p < g_->num_atoms; ++p) {
+            sat::lit now = sat::lit::positive(state_var(t, p)), next = sat::lit::positive(state_var(t + 1, p));
+            c.assign({now, ~next});
+            for (auto e : makes_true_[p]) c.push_back(fires[e]);
+            s.add_clause(c);
+            if (in_group_[p]) continue;
+            c.assign({~now, next});
+            for (auto e : makes_false_[p]) c.push_back(fires[e]);
+            s.add_clause(c);
+        }
+    }
+
+    const model::ground_problem* g_;
+    std::vector<std::vector<std::int32_t>> makes_true_, makes_false_;
+    std::vector<char> in_group_;
+    std::vector<sat::var> state_base_, action_base_;
+    std::vector<at_least_counter> counters_;
+    std::map<int, sat::lit> activation_;
+};
+
+} // namespace hybrid::encode

@@ -1,0 +1,52 @@
+#pragma once
+// Low-level checks. A check is a type that declares what it reads and how to
+// decide it; from the declaration alone the library enumerates its input space
+// (Pre), watches its inputs and builds nogoods (Interleaved), evaluates it on a
+// history (Filter, Replan) and caches it:
+//     struct leg_reach {
+//         static constexpr std::string_view name = "leg";
+//         using per = leg;                                 // optional: one check per leg
+//         static void reads(auto& r, int l) {              // fluents of one state
+//             r.template read<grounded>(l); r.template read<leg_at>(l); r.template read<cm_at>();
+//         }
+//         static bool feasible(const instance&, int l, std::span<const int> v);
+//     };
+// Each read contributes one value: 0/1 for a boolean fluent, the value's index
+// for a functional one. Optional: `static std::vector<std::uint8_t>
+// precompute(const instance&, int object)`, a dedicated batch computation of the
+// whole input space (first read slowest), used by Pre instead of one call per input.
+#include <concepts>
+#include <cstdint>
+#include <span>
+#include <string_view>
+#include <vector>
+
+namespace hybrid {
+
+/// Marks a check that is not split per object.
+struct whole_state {
+    static constexpr int fixed_size = 1;
+};
+
+namespace detail {
+template <class C> struct check_split { using type = whole_state; };
+template <class C>
+    requires requires { typename C::per; }
+struct check_split<C> { using type = typename C::per; };
+} // namespace detail
+
+/// The object set a check is split on (whole_state when it is not split).
+template <class C> using check_split_t = typename detail::check_split<C>::type;
+
+template <class C, class Instance>
+concept check_type = requires(const Instance& in, std::span<const int> v) {
+    { C::name } -> std::convertible_to<std::string_view>;
+    { C::feasible(in, 0, v) } -> std::convertible_to<bool>;
+};
+
+template <class C, class Instance>
+concept batch_precomputed = requires(const Instance& in) {
+    { C::precompute(in, 0) } -> std::convertible_to<std::vector<std::uint8_t>>;
+};
+
+} // namespace hybrid

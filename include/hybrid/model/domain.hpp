@@ -1,0 +1,60 @@
+#pragma once
+// What a domain type provides, checked member by member so that a mistake gives
+// one sentence naming the missing piece:
+//     struct domain {
+//         using instance = ...;                         // the instance data
+//         using fluents  = hybrid::list<...>;
+//         using actions  = hybrid::list<...>;
+//         using checks   = hybrid::list<...>;           // may be empty
+//         static void initial(auto& s);                 // S0
+//         static void goal(auto& g);                    // S_n
+//         static void step_rules(auto& s);              // optional: which actions share a step
+//         static void invariants(auto& s);              // optional: clauses on every state
+//     };
+#include <type_traits>
+
+#include "action.hpp"
+#include "check.hpp"
+#include "fluent.hpp"
+#include "list.hpp"
+
+namespace hybrid {
+
+namespace detail {
+template <class L> struct all_fluents;
+template <class... F> struct all_fluents<list<F...>> : std::bool_constant<(fluent<F> && ...)> {};
+template <class L> struct all_actions;
+template <class... A> struct all_actions<list<A...>> : std::bool_constant<(action_type<A> && ...)> {};
+template <class L, class I> struct all_checks;
+template <class... C, class I> struct all_checks<list<C...>, I> : std::bool_constant<(check_type<C, I> && ...)> {};
+template <class L> struct is_list : std::false_type {};
+template <class... T> struct is_list<list<T...>> : std::true_type {};
+} // namespace detail
+
+template <class D>
+concept domain_type = requires {
+    typename D::instance;
+    typename D::fluents;
+    typename D::actions;
+    typename D::checks;
+};
+
+/// One static_assert per rule, each naming what is wrong.
+template <class D> constexpr bool check_domain() {
+    static_assert(requires { typename D::instance; }, "hybrid: a domain must name its instance type: using instance = ...;");
+    static_assert(requires { typename D::fluents; } && detail::is_list<typename D::fluents>::value,
+                  "hybrid: a domain must list its fluents: using fluents = hybrid::list<...>;");
+    static_assert(requires { typename D::actions; } && detail::is_list<typename D::actions>::value,
+                  "hybrid: a domain must list its actions: using actions = hybrid::list<...>;");
+    static_assert(requires { typename D::checks; } && detail::is_list<typename D::checks>::value,
+                  "hybrid: a domain must list its checks: using checks = hybrid::list<...>; (empty if none)");
+    static_assert(detail::all_fluents<typename D::fluents>::value,
+                  "hybrid: every entry of Domain::fluents must derive from boolean_fluent<args<...>> or functional_fluent<args<...>, Values>");
+    static_assert(detail::all_actions<typename D::actions>::value,
+                  "hybrid: every action must derive from hybrid::action<args<...>> and have static constexpr std::string_view name");
+    static_assert(detail::all_checks<typename D::checks, typename D::instance>::value,
+                  "hybrid: every check needs static constexpr std::string_view name and static bool feasible(const instance&, int object, std::span<const int> values)");
+    return true;
+}
+
+} // namespace hybrid

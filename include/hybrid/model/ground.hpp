@@ -1,0 +1,88 @@
+#pragma once
+// The lowered, plain-data form of a domain + instance: what the encoder, the
+// simulator and the strategies work on. No types of the domain survive here;
+// atoms and actions are integer ranges (STYLE: plain data inside, types outside).
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace hybrid::model {
+
+/// A literal over one step's frame: a state atom at step t (index < num_atoms),
+/// or an action at step t (index >= num_atoms, action = index - num_atoms).
+struct literal {
+    std::int32_t index = 0;
+    bool negated = false;
+    constexpr literal operator!() const { return {index, !negated}; }
+    constexpr bool operator==(const literal&) const = default;
+};
+
+/// A functional fluent grounded on one argument tuple: atoms [first, first+size)
+/// of which exactly one holds in every state.
+struct value_group {
+    std::int32_t first = 0;
+    std::int32_t size = 0;
+};
+
+/// `action ∧ conditions → target` where conditions are state literals at t and
+/// the target is a state literal at t+1. An effect without conditions fires with
+/// its action.
+struct effect {
+    std::int32_t action = 0;
+    std::vector<literal> conditions;
+    literal target;
+};
+
+/// Action groups for step rules: at most one member per step, an "or" of the group
+/// usable in rules, and at least one member when required.
+struct action_group {
+    std::vector<std::int32_t> actions;
+    bool at_most_one = false;
+    bool at_least_one = false;
+};
+
+/// One read of a check: a boolean atom (size 0, value 0/1), or a value group
+/// (value = index in the group).
+struct check_input {
+    std::int32_t first = 0;
+    std::int32_t size = 0;  ///< 0 for a boolean atom
+    std::int32_t domain() const { return size == 0 ? 2 : size; }
+};
+
+/// One grounded check: check type `kind` (index in the domain's check list),
+/// split on `object` (0 when not split), reading `inputs` in one state.
+struct ground_check {
+    std::int32_t kind = 0;
+    std::int32_t object = 0;
+    std::vector<check_input> inputs;
+};
+
+struct ground_problem {
+    // state
+    std::int32_t num_atoms = 0;
+    std::vector<std::string> atom_names;
+    std::vector<value_group> groups;              ///< exactly-one per state
+    std::vector<bool> initial;                    ///< S0, one value per atom
+    // actions
+    std::int32_t num_actions = 0;
+    std::vector<std::string> action_names;        ///< canonical: name(arg,...)
+    std::vector<bool> enabled;                    ///< static applicability
+    std::vector<std::vector<literal>> step_clauses;  ///< over state(t) and actions(t)
+    std::vector<effect> effects;
+    std::vector<action_group> action_groups;
+    std::vector<std::pair<std::int32_t, std::int32_t>> exclusive_groups;  ///< no member of one with a member of the other
+    // every state
+    std::vector<std::vector<literal>> invariants;     ///< clauses over one state
+    std::vector<std::vector<literal>> state_at_most_one;  ///< at most one true, per state
+    // final state
+    std::vector<std::vector<literal>> goal;           ///< clauses over S_n
+    // checks
+    std::vector<std::string> check_names;             ///< per kind
+    std::vector<ground_check> checks;
+
+    literal state(std::int32_t atom, bool value = true) const { return {atom, !value}; }
+    literal action(std::int32_t a, bool value = true) const { return {num_atoms + a, !value}; }
+    bool is_action(literal l) const { return l.index >= num_atoms; }
+};
+
+} // namespace hybrid::model

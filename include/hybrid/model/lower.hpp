@@ -1,0 +1,149 @@
+#pragma once
+// Lowering a domain type on one instance to the plain-data ground problem.
+// Everything the domain states goes through the contexts of context.hpp; what
+// comes out is integer ranges and literal lists (ground.hpp).
+#include <map>
+#include <string>
+#include <utility>
+
+#include "context.hpp"
+
+namespace hybrid::model {
+
+namespace detail {
+
+template <class T> std::string type_name_or(std::string_view fallback) {
+    if constexpr (requires { T::name; })
+        return std::string(T::name);
+    else
+        return std::string(fallback);
+}
+
+template <class I, class... Sets>
+std::string labels(const I& in, const std::vector<int>& args, list<Sets...>*) {
+    std::string s;
+    std::size_t k = 0;
+    ((s += (k ? "," : "") + object_label<Sets>(in, args[k]), ++k), ...);
+    return s;
+}
+
+inline std::vector<int> unflatten(std::int32_t row, const std::vector<int>& sizes) {
+    std::vector<int> a(sizes.size());
+    for (std::size_t k = sizes.size(); k-- > 0;) {
+        a[k] = row % sizes[k];
+        row /= sizes[k];
+    }
+    return a;
+}
+
+template <class F, std::size_t... I>
+decltype(auto) apply_args(F&& f, const std::vector<int>& a, std::index_sequence<I...>) {
+    return f(a[I]...);
+}
+
+} // namespace detail
+
+template <class D> ground_problem lower(const typename D::instance& in) {
+    static_assert(check_domain<D>());
+    using instance = typename D::instance;
+    layout<D> lay(in);
+    ground_problem g;
+    g.num_atoms = lay.num_atoms;
+    g.num_actions = lay.num_actions;
+    g.initial.assign(g.num_atoms, false);
+    g.atom_names.resize(g.num_atoms);
+    g.action_names.resize(g.num_actions);
+    g.enabled.assign(g.num_actions, true);
+
+    // Atoms: names and the exactly-one groups of functional fluents.
+    std::size_t fi = 0;
+    for_each_type<typename D::fluents>([&]<class F>(F*) {
+        const auto& s = lay.fluent_shapes[fi];
+        std::string name = detail::type_name_or<F>("fluent" + std::to_string(fi));
+        ++fi;
+        for (std::int32_t r = 0; r < s.rows(); ++r) {
+            auto a = detail::unflatten(r, s.sizes);
+            std::string base = name + "(" + detail::labels(in, a, static_cast<typename F::params*>(nullptr)) + ")";
+            if constexpr (is_functional_v<F>) {
+                g.groups.push_back({s.offset + r * s.values, s.values});
+                for (int v = 0; v < s.values; ++v)
+                    g.atom_names[s.offset + r * s.values + v] =
+                        base + "=" + object_label<typename F::value_set>(in, v);
+            } else {
+                g.atom_names[s.offset + r] = base;
+            }
+        }
+    });
+
+    // Actions: names, static applicability, then their rules.
+    std::size_t ai = 0;
+    for_each_type<typename D::actions>([&]<class A>(A*) {
+        const auto& s = lay.action_shapes[ai++];
+        constexpr std::size_t arity = size_v<typename A::params>;
+        for (std::int32_t r = 0; r < s.rows(); ++r) {
+            auto a = detail::unflatten(r, s.sizes);
+            std::int32_t id = s.offset + r;
+            g.action_names[id] = std::string(A::name) + "(" +
+                                 detail::labels(in, a, static_cast<typename A::params*>(nullptr)) + ")";
+            if constexpr (requires { &A::applicable; })
+                g.enabled[id] = detail::apply_args([&](auto... x) { return A::applicable(in, x...); }, a,
+                                                   std::make_index_sequence<arity>{});
+        }
+        for (std::int32_t r = 0; r < s.rows(); ++r) {
+            std::int32_t id = s.offset + r;
+            if (!g.enabled[id]) continue;
+            auto a = detail::unflatten(r, s.sizes);
+            action_context<D> ctx(lay, g, id);
+            std::map<std::vector<std::int32_t>, std::int32_t> no_groups;
+            ctx.group_ids_ = &no_groups;
+            detail::apply_args([&](auto... x) { A::define(ctx, x...); }, a, std::make_index_sequence<arity>{});
+        }
+    });
+
+    std::map<std::vector<std::int32_t>, std::int32_t> group_ids;
+    if constexpr (requires(step_context<D>& s) { D::step_rules(s); }) {
+        step_context<D> s(lay, g);
+        s.group_ids_ = &group_ids;
+        D::step_rules(s);
+    }
+    if constexpr (requires(invariant_context<D>& s) { D::invariants(s); }) {
+        invariant_context<D> s(lay, g);
+        D::invariants(s);
+    }
+    {
+        initial_context<D> s(lay, g);
+        D::initial(s);
+        for (const auto& grp : g.groups) {
+            int n = 0;
+            for (int v = 0; v < grp.size; ++v) n += g.initial[grp.first + v];
+            if (n != 1) {
+                std::string atom = g.atom_names[grp.first];
+                throw usage_error("initial state: " + atom.substr(0, atom.find('=')) + (n ? " has two values" : " has no value"));
+            }
+        }
+    }
+    {
+        goal_context<D> s(lay, g);
+        D::goal(s);
+    }
+
+    // Checks: one ground check per object of the set the check is split on.
+    std::int32_t kind = 0;
+    for_each_type<typename D::checks>([&]<class C>(C*) {
+        g.check_names.emplace_back(C::name);
+        int objects = object_count<check_split_t<C>>(in);
+        for (int o = 0; o < objects; ++o) {
+            ground_check gc{kind, o, {}};
+            reads_context<D> r(lay, gc.inputs);
+            if constexpr (requires { C::reads(r, o); })
+                C::reads(r, o);
+            else
+                C::reads(r);
+            g.checks.push_back(std::move(gc));
+        }
+        ++kind;
+    });
+    return g;
+}
+
+} // namespace hybrid::model

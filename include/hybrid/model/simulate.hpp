@@ -1,0 +1,140 @@
+#pragma once
+// The domain's transition system, executed directly on the ground problem's
+// rules — no clauses involved. It is the semantics the encoder must agree with:
+// the plan validator and the breadth-first enumerator of the tests run on it.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ground.hpp"
+#include "plan.hpp"
+
+namespace hybrid::model {
+
+using state = std::vector<bool>;
+
+class simulator {
+public:
+    explicit simulator(const ground_problem& g) : g_(&g) {}
+
+    /// Why the action set cannot be a step in `s` (empty optional: it can).
+    std::optional<std::string> refuse_step(const state& s, const std::vector<std::int32_t>& acts) const {
+        std::vector<char> on(g_->num_actions, 0);
+        for (auto a : acts) {
+            if (!g_->enabled[a]) return g_->action_names[a] + " is never applicable";
+            on[a] = 1;
+        }
+        if (acts.empty()) return std::string("the step has no action");
+        auto holds = [&](literal l) {
+            bool v = g_->is_action(l) ? on[l.index - g_->num_atoms] : s[l.index];
+            return v != l.negated;
+        };
+        for (const auto& c : g_->step_clauses) {
+            bool sat = false;
+            for (literal l : c) sat = sat || holds(l);
+            if (!sat) return "a precondition or step rule fails: " + describe(c);
+        }
+        std::vector<int> members(g_->action_groups.size(), 0);
+        for (std::size_t k = 0; k < g_->action_groups.size(); ++k) {
+            for (auto a : g_->action_groups[k].actions) members[k] += on[a];
+            if (g_->action_groups[k].at_most_one && members[k] > 1) return std::string("two actions of one at-most-one group");
+            if (g_->action_groups[k].at_least_one && members[k] == 0) return std::string("no action of a required group");
+        }
+        for (auto [a, b] : g_->exclusive_groups)
+            if (members[a] && members[b]) return std::string("actions of two exclusive groups share the step");
+        return std::nullopt;
+    }
+
+    /// S_{t+1} from S_t and a valid step; nullopt when two effects disagree.
+    std::optional<state> successor(const state& s, const std::vector<std::int32_t>& acts) const {
+        std::vector<char> on(g_->num_actions, 0);
+        for (auto a : acts) on[a] = 1;
+        std::vector<signed char> set(g_->num_atoms, -1);
+        for (const auto& e : g_->effects) {
+            if (!on[e.action]) continue;
+            bool fire = true;
+            for (literal c : e.conditions) fire = fire && (s[c.index] != c.negated);
+            if (!fire) continue;
+            signed char v = e.target.negated ? 0 : 1;
+            if (set[e.target.index] != -1 && set[e.target.index] != v) return std::nullopt;
+            set[e.target.index] = v;
+        }
+        state next = s;
+        // A new value of a functional fluent replaces the old one.
+        for (const auto& grp : g_->groups) {
+            int chosen = -1;
+            for (int v = 0; v < grp.size; ++v)
+                if (set[grp.first + v] == 1) {
+                    if (chosen != -1) return std::nullopt;
+                    chosen = v;
+                }
+            if (chosen != -1)
+                for (int v = 0; v < grp.size; ++v) next[grp.first + v] = (v == chosen);
+        }
+        for (std::int32_t a = 0; a < g_->num_atoms; ++a)
+            if (set[a] == 0) next[a] = false;
+            else if (set[a] == 1) next[a] = true;
+        return next;
+    }
+
+    /// Why the state breaks an invariant (empty optional: it does not).
+    std::optional<std::string> refuse_state(const state& s) const {
+        for (const auto& grp : g_->groups) {
+            int n = 0;
+            for (int v = 0; v < grp.size; ++v) n += s[grp.first + v];
+            if (n != 1) return "a functional fluent has " + std::to_string(n) + " values";
+        }
+        for (const auto& c : g_->invariants) {
+            bool sat = false;
+            for (literal l : c) sat = sat || (s[l.index] != l.negated);
+            if (!sat) return "an invariant fails: " + describe(c);
+        }
+        for (const auto& amo : g_->state_at_most_one) {
+            int n = 0;
+            for (literal l : amo) n += (s[l.index] != l.negated);
+            if (n > 1) return "an at-most-one invariant fails";
+        }
+        return std::nullopt;
+    }
+
+    bool goal_holds(const state& s) const {
+        for (const auto& c : g_->goal) {
+            bool sat = false;
+            for (literal l : c) sat = sat || (s[l.index] != l.negated);
+            if (!sat) return false;
+        }
+        return true;
+    }
+
+    /// The history S_0..S_n of a plan, or why it is not a valid plan of the
+    /// high-level problem (checks not included).
+    std::optional<std::string> run(const plan& p, std::vector<state>& history) const {
+        history.assign(1, g_->initial);
+        if (auto why = refuse_state(history[0])) return "S0: " + *why;
+        for (std::size_t t = 0; t < p.steps.size(); ++t) {
+            if (auto why = refuse_step(history.back(), p.steps[t])) return "step " + std::to_string(t) + ": " + *why;
+            auto next = successor(history.back(), p.steps[t]);
+            if (!next) return "step " + std::to_string(t) + ": two effects disagree";
+            if (auto why = refuse_state(*next)) return "S" + std::to_string(t + 1) + ": " + *why;
+            history.push_back(std::move(*next));
+        }
+        if (!goal_holds(history.back())) return std::string("the goal does not hold in the final state");
+        return std::nullopt;
+    }
+
+    std::string describe(const std::vector<literal>& c) const {
+        std::string s;
+        for (literal l : c) {
+            if (!s.empty()) s += " | ";
+            s += (l.negated ? "!" : "") +
+                 (g_->is_action(l) ? g_->action_names[l.index - g_->num_atoms] : g_->atom_names[l.index]);
+        }
+        return s;
+    }
+
+private:
+    const ground_problem* g_;
+};
+
+} // namespace hybrid::model
