@@ -7,6 +7,18 @@ file(GLOB_RECURSE hybrid_public_headers CONFIGURE_DEPENDS
   RELATIVE ${PROJECT_SOURCE_DIR}/include ${PROJECT_SOURCE_DIR}/include/hybrid/*.hpp)
 list(SORT hybrid_public_headers)
 
+# The header tests compile outside the default build, each as a ctest test that builds
+# its target: a broken header then fails that one test, with the compiler's message in
+# its output, and the rest of the suite still runs.
+cmake_host_system_information(RESULT packaging_jobs QUERY NUMBER_OF_LOGICAL_CORES)
+function(packaging_build_test name target)
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --config $<CONFIG>
+            --target ${target} --parallel ${packaging_jobs})
+  # Two builds of one tree at once would race on its regeneration.
+  set_tests_properties(${name} PROPERTIES RESOURCE_LOCK hybrid_build_tree ${ARGN})
+endfunction()
+
 # Self-containment: one translation unit per header, including only that header (twice,
 # which also checks its include guard). The units see exactly what a consumer of
 # hybrid::hybrid sees — Boost and Eigen, not nlohmann/json or Catch2.
@@ -16,9 +28,9 @@ foreach(header ${hybrid_public_headers})
   file(CONFIGURE OUTPUT ${source} CONTENT "#include <${header}>\n#include <${header}>\n" @ONLY)
   list(APPEND self_contained_sources ${CMAKE_CURRENT_BINARY_DIR}/${source})
 endforeach()
-add_executable(packaging_self_contained main.cpp ${self_contained_sources})
+add_library(packaging_self_contained OBJECT EXCLUDE_FROM_ALL ${self_contained_sources})
 target_link_libraries(packaging_self_contained PRIVATE hybrid_dev)
-add_test(NAME packaging_self_contained COMMAND packaging_self_contained)
+packaging_build_test(packaging_self_contained packaging_self_contained)
 
 # Header-only / ODR: two translation units that include every public header (so the
 # umbrella headers too, as they appear), linked together. A non-inline function or
@@ -28,10 +40,12 @@ foreach(header ${hybrid_public_headers})
   string(APPEND all_headers_content "#include <${header}>\n")
 endforeach()
 file(CONFIGURE OUTPUT all_headers.hpp CONTENT "${all_headers_content}" @ONLY)
-add_executable(packaging_odr odr_a.cpp odr_b.cpp)
+add_executable(packaging_odr EXCLUDE_FROM_ALL odr_a.cpp odr_b.cpp)
 target_link_libraries(packaging_odr PRIVATE hybrid_dev)
 target_include_directories(packaging_odr PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+packaging_build_test(packaging_odr_build packaging_odr FIXTURES_SETUP packaging_odr)
 add_test(NAME packaging_odr COMMAND packaging_odr)
+set_tests_properties(packaging_odr PROPERTIES FIXTURES_REQUIRED packaging_odr)
 
 # Consumers: the project in consumer/ built against an install (find_package) and
 # against the source tree (add_subdirectory), each from an empty build tree.
@@ -48,6 +62,9 @@ foreach(mode find_package add_subdirectory)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
 endforeach()
 
-set_tests_properties(packaging_self_contained packaging_odr
+# Installing reads the build tree, which the header tests may be regenerating.
+set_tests_properties(packaging_consumer_find_package PROPERTIES RESOURCE_LOCK hybrid_build_tree)
+
+set_tests_properties(packaging_self_contained packaging_odr_build packaging_odr
   packaging_consumer_find_package packaging_consumer_add_subdirectory
   PROPERTIES LABELS packaging)
