@@ -11,10 +11,17 @@ list(SORT hybrid_public_headers)
 # its target: a broken header then fails that one test, with the compiler's message in
 # its output, and the rest of the suite still runs.
 cmake_host_system_information(RESULT packaging_jobs QUERY NUMBER_OF_LOGICAL_CORES)
+# Keep going past the first broken header, so that one run names them all.
+set(packaging_keep_going)
+if(CMAKE_GENERATOR MATCHES "Ninja")
+  set(packaging_keep_going -- -k 0)
+elseif(CMAKE_GENERATOR MATCHES "Makefiles")
+  set(packaging_keep_going -- -k)
+endif()
 function(packaging_build_test name target)
   add_test(NAME ${name}
     COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --config $<CONFIG>
-            --target ${target} --parallel ${packaging_jobs})
+            --target ${target} --parallel ${packaging_jobs} ${packaging_keep_going})
   # Two builds of one tree at once would race on its regeneration.
   set_tests_properties(${name} PROPERTIES RESOURCE_LOCK hybrid_build_tree ${ARGN})
 endfunction()
