@@ -1,0 +1,43 @@
+#pragma once
+// Decisions: EVSIDS (Moskewicz et al., Chaff 2001, in MiniSat's exponential form: bump by
+// a growing increment instead of decaying every activity), with rescaling before the
+// doubles overflow, and phase saving (Pipatsrisawat & Darwiche, SAT 2007).
+#include "solver.hpp"
+
+namespace hybrid::sat {
+
+template <class P>
+inline void solver<P>::bump_var(var v) {
+    if ((activity_[v] += var_increment_) > 1e100) {
+        for (double& a : activity_) a *= 1e-100;
+        var_increment_ *= 1e-100;
+    }
+    if (order_.contains(v)) order_.increased(v, activity_);
+}
+
+template <class P>
+inline void solver<P>::bump_clause(clause_ref c) {
+    const float a = arena_.activity(c) + static_cast<float>(clause_increment_);
+    arena_.set_activity(c, a);
+    if (a > 1e20f) {
+        for (clause_ref d : learnts_) arena_.set_activity(d, arena_.activity(d) * 1e-20f);
+        clause_increment_ *= 1e-20;
+    }
+}
+
+template <class P>
+inline void solver<P>::decay_activities() {
+    var_increment_ /= config_.var_decay;
+    clause_increment_ /= config_.clause_decay;
+}
+
+template <class P>
+lit solver<P>::pick_branch() {
+    while (!order_.empty()) {
+        const var v = order_.pop(activity_);
+        if (values_[lit::positive(v).code] == 0) return lit::make(v, phase_[v]);
+    }
+    return no_lit;
+}
+
+} // namespace hybrid::sat

@@ -1,0 +1,249 @@
+#pragma once
+// Problem specification, the assignment, and unit propagation with two watched literals
+// (Moskewicz et al., Chaff, DAC 2001) and blockers (MiniSat 2.2; Chu, Harwood & Stuckey,
+// "Cache conscious data structures for Boolean satisfiability solvers", JSAT 2009).
+#include "solver.hpp"
+
+namespace hybrid::sat {
+
+// --- construction -----------------------------------------------------------------------------
+
+template <class P>
+void solver<P>::check_propagator_signatures() {
+    if constexpr (!is_plain) {
+        static_assert(!detail::names_notify_assignment<P> || hook_assignment,
+                      "the propagator's notify_assignment must be callable as void notify_assignment(hybrid::sat::solver<P>&, hybrid::sat::lit)");
+        static_assert(!detail::names_notify_new_decision_level<P> || hook_new_level,
+                      "the propagator's notify_new_decision_level must be callable as void notify_new_decision_level(hybrid::sat::solver<P>&)");
+        static_assert(!detail::names_notify_backtrack<P> || hook_backtrack,
+                      "the propagator's notify_backtrack must be callable as void notify_backtrack(hybrid::sat::solver<P>&, int new_level)");
+        static_assert(!detail::names_propagate<P> || hook_propagate,
+                      "the propagator's propagate must be callable as void propagate(hybrid::sat::solver<P>&)");
+        static_assert(!detail::names_check_model<P> || hook_check_model,
+                      "the propagator's check_model must be callable as bool check_model(hybrid::sat::solver<P>&)");
+    }
+}
+
+// --- problem specification --------------------------------------------------------------------
+
+namespace detail {
+/// splitmix64 (Steele, Lea & Flood 2014): a tiny, good mixer for the activity jitter.
+constexpr std::uint64_t mix(std::uint64_t x) {
+    x += 0x9e3779b97f4a7c15ull;
+    x = (x ^ (x >> 30)) * 0xbf58476d1ce4e5b9ull;
+    x = (x ^ (x >> 27)) * 0x94d049bb133111ebull;
+    return x ^ (x >> 31);
+}
+} // namespace detail
+
+template <class P>
+var solver<P>::new_var() {
+    const var v = num_vars();
+    vars_.push_back({0, reason_none});
+    values_.push_back(0);
+    values_.push_back(0);
+    watches_.emplace_back();
+    watches_.emplace_back();
+    seen_.push_back(0);
+    observed_.push_back(0);
+    phase_.push_back(config_.default_phase ? 0 : 1);
+    // A seed breaks the ties of equal activities differently: the initial order is a
+    // pseudo-random permutation instead of the index order.
+    activity_.push_back(config_.seed ? static_cast<double>(detail::mix(config_.seed ^ static_cast<std::uint64_t>(v)) >> 11) * 0x1p-53 * 1e-5 : 0.0);
+    level_stamp_.resize(vars_.size() + 1, 0);
+    order_.insert(v, activity_);
+    if (trail_.capacity() < vars_.size()) trail_.reserve(std::max<std::size_t>(2 * trail_.capacity(), vars_.size()));
+    return v;
+}
+
+template <class P>
+void solver<P>::reserve_vars(var n) {
+    while (num_vars() < n) new_var();
+}
+
+template <class P>
+bool solver<P>::normalise_at_root(std::vector<lit>& literals) const {
+    std::sort(literals.begin(), literals.end());
+    std::size_t j = 0;
+    for (std::size_t i = 0; i < literals.size(); ++i) {
+        const lit l = literals[i];
+        if (j > 0 && literals[j - 1] == l) continue;          // duplicate
+        if (j > 0 && literals[j - 1] == ~l) return false;     // tautology: sorting puts x next to ¬x
+        const std::int8_t v = values_[l.code];
+        if (v != 0 && vars_[l.variable()].level == 0) {
+            if (v > 0) return false;                          // satisfied for ever
+            continue;                                         // false for ever: drop
+        }
+        literals[j++] = l;
+    }
+    literals.resize(j);
+    return true;
+}
+
+template <class P>
+bool solver<P>::add_clause(std::span<const lit> literals) {
+    if (!okay_) return false;
+    backtrack(0);
+    add_buffer_.assign(literals.begin(), literals.end());
+    for (lit l : add_buffer_)
+        if (l.variable() >= num_vars()) reserve_vars(l.variable() + 1);
+    if (!normalise_at_root(add_buffer_)) return true;
+    if (add_buffer_.empty()) return okay_ = false;
+    if (add_buffer_.size() == 1) {
+        assign(add_buffer_[0], reason_none);
+        return okay_ = propagate_units();
+    }
+    attach(add_buffer_, false, 0);
+    return true;
+}
+
+template <class P>
+std::uint32_t solver<P>::attach(std::span<const lit> literals, bool learnt, unsigned lbd) {
+    if (!learnt) ++irredundant_clauses_;
+    const lit a = literals[0], b = literals[1];
+    if (literals.size() == 2) {
+        watches_[a.code].push_back({b.code, watcher::binary});
+        watches_[b.code].push_back({a.code, watcher::binary});
+        return binary_reason(b);
+    }
+    const clause_ref c = arena_.allocate(literals, learnt, lbd);
+    watches_[a.code].push_back({b.code, c});
+    watches_[b.code].push_back({a.code, c});
+    if (learnt) learnts_.push_back(c);
+    return c;
+}
+
+// --- the assignment ---------------------------------------------------------------------------
+
+template <class P>
+inline void solver<P>::assign(lit l, std::uint32_t reason) {
+    values_[l.code] = 1;
+    values_[l.code ^ 1u] = -1;
+    const var v = l.variable();
+    vars_[v] = {decision_level(), reason};
+    trail_.push_back(l);
+    if constexpr (hook_assignment) {
+        if (observed_[v]) propagator_->notify_assignment(*this, l);
+    }
+}
+
+template <class P>
+void solver<P>::new_decision_level() {
+    trail_limits_.push_back(static_cast<int>(trail_.size()));
+    if constexpr (hook_new_level) propagator_->notify_new_decision_level(*this);
+}
+
+template <class P>
+void solver<P>::backtrack(int level) {
+    if (decision_level() <= level) return;
+    const std::size_t limit = static_cast<std::size_t>(trail_limits_[level]);
+    const bool save = config_.phase_saving;
+    for (std::size_t i = trail_.size(); i-- > limit;) {
+        const lit l = trail_[i];
+        const var v = l.variable();
+        values_[l.code] = 0;
+        values_[l.code ^ 1u] = 0;
+        if (save) phase_[v] = l.negated();
+        if (!order_.contains(v)) order_.insert(v, activity_);
+    }
+    trail_.resize(limit);
+    trail_limits_.resize(level);
+    queue_head_ = limit;
+    if constexpr (hook_backtrack) propagator_->notify_backtrack(*this, level);
+}
+
+// --- unit propagation -------------------------------------------------------------------------
+
+template <class P>
+bool solver<P>::propagate_units() {
+    std::int8_t* const values = values_.data();
+    std::uint64_t propagated = 0;
+    bool ok = true;
+    while (queue_head_ < trail_.size()) {
+        const std::uint32_t false_code = trail_[queue_head_++].code ^ 1u;
+        ++propagated;
+        std::vector<watcher>& list = watches_[false_code];
+        watcher* i = list.data();
+        watcher* j = i;
+        watcher* const end = i + list.size();
+        std::uint32_t* const words = arena_.data();
+        while (i != end) {
+            const watcher w = *i++;
+            const std::int8_t blocker_value = values[w.blocker];
+            if (blocker_value > 0) {  // satisfied: skip without reading the clause
+                *j++ = w;
+                continue;
+            }
+            if (w.is_binary()) {
+                *j++ = w;
+                if (blocker_value == 0) {
+                    assign(lit{w.blocker}, reason_binary_flag | false_code);
+                    continue;
+                }
+                conflict_binary_[0] = lit{false_code};
+                conflict_binary_[1] = lit{w.blocker};
+                conflict_ = reason_binary_flag;
+                ok = false;
+                break;
+            }
+            std::uint32_t* const header = words + w.clause;
+            std::uint32_t* const literals = header + clause_arena::header_words;
+            // Keep the false literal at position 1, so that literal 0 is the implied one.
+            if (literals[0] == false_code) {
+                literals[0] = literals[1];
+                literals[1] = false_code;
+            }
+            const std::uint32_t first = literals[0];
+            if (first != w.blocker && values[first] > 0) {
+                *j++ = {first, w.clause};
+                continue;
+            }
+            const std::uint32_t size = header[0];
+            bool moved = false;
+            for (std::uint32_t k = 2; k < size; ++k) {
+                if (values[literals[k]] >= 0) {
+                    literals[1] = literals[k];
+                    literals[k] = false_code;
+                    watches_[literals[1]].push_back({first, w.clause});
+                    moved = true;
+                    break;
+                }
+            }
+            if (moved) continue;
+            *j++ = {first, w.clause};
+            if (values[first] == 0) {
+                assign(lit{first}, w.clause);
+                continue;
+            }
+            conflict_ = w.clause;
+            ok = false;
+            break;
+        }
+        if (!ok) {
+            while (i != end) *j++ = *i++;
+            list.resize(static_cast<std::size_t>(j - list.data()));
+            queue_head_ = trail_.size();
+            break;
+        }
+        list.resize(static_cast<std::size_t>(j - list.data()));
+    }
+    stats_.propagations += propagated;
+    return ok;
+}
+
+template <class P>
+bool solver<P>::propagate() {
+    for (;;) {
+        if constexpr (hook_clauses) {
+            if (pending_next_ < pending_clauses_.size() && !integrate_pending()) return false;
+        }
+        if (!propagate_units()) return false;
+        if constexpr (hook_propagate) {
+            propagator_->propagate(*this);
+            if (pending_next_ < pending_clauses_.size()) continue;
+        }
+        return true;
+    }
+}
+
+} // namespace hybrid::sat

@@ -1,0 +1,72 @@
+#pragma once
+// Learnt-clause reduction in three tiers (CaDiCaL, after Chanseok Oh, "Between SAT and
+// UNSAT: the fundamental difference in CDCL SAT", SAT 2015): core clauses (lbd <= core_lbd,
+// Glucose's "glue clauses") are kept for ever; tier-2 clauses (lbd <= tier2_lbd) are kept
+// while they keep taking part in conflicts; the remaining, local clauses are sorted by
+// lbd then activity and the worse half is deleted. A clause that is the reason of an
+// assignment is never deleted. Binary learnt clauses live in the watch lists and are
+// always kept. The schedule is Glucose's: first after reduce_first conflicts, then at
+// intervals growing by reduce_increment.
+#include "solver.hpp"
+
+namespace hybrid::sat {
+
+template <class P>
+inline bool solver<P>::locked(clause_ref c) const {
+    const lit first = arena_.literal(c, 0);
+    return values_[first.code] > 0 && vars_[first.variable()].reason == c;
+}
+
+template <class P>
+void solver<P>::reduce() {
+    ++stats_.reductions;
+    reduce_candidates_.clear();
+    for (clause_ref c : learnts_) {
+        const unsigned lbd = arena_.lbd(c);
+        if (lbd <= config_.core_lbd) continue;
+        if (arena_.used(c)) {  // took part in a conflict since the last reduction
+            arena_.set_used(c, false);
+            if (lbd <= config_.tier2_lbd) continue;
+        }
+        reduce_candidates_.push_back(c);
+    }
+    std::sort(reduce_candidates_.begin(), reduce_candidates_.end(), [this](clause_ref a, clause_ref b) {
+        const unsigned la = arena_.lbd(a), lb = arena_.lbd(b);
+        if (la != lb) return la > lb;
+        return arena_.activity(a) < arena_.activity(b);
+    });
+    const std::size_t target = reduce_candidates_.size() / 2;
+    for (std::size_t i = 0; i < target; ++i) {
+        const clause_ref c = reduce_candidates_[i];
+        if (locked(c)) continue;
+        arena_.mark_garbage(c);
+        ++stats_.removed_clauses;
+    }
+    collect_garbage();
+    reduce_interval_ += config_.reduce_increment;
+    next_reduce_ = static_cast<std::int64_t>(stats_.conflicts) + reduce_interval_;
+}
+
+template <class P>
+void solver<P>::collect_garbage() {
+    if (arena_.wasted_words() == 0) return;
+    for (auto& list : watches_)
+        std::erase_if(list, [this](const watcher& w) { return !w.is_binary() && arena_.garbage(w.clause); });
+    std::erase_if(learnts_, [this](clause_ref c) { return arena_.garbage(c); });
+    // Compaction keeps the clause order, so a forwarding table indexed by old offsets
+    // is rebuilt only for live headers; it is a flat vector reused across reductions.
+    std::vector<clause_ref>& forward = reduce_candidates_;
+    forward.assign(arena_.total_words(), 0);
+    arena_.compact([&](clause_ref from, clause_ref to) { forward[from] = to; });
+    for (auto& list : watches_)
+        for (watcher& w : list)
+            if (!w.is_binary()) w.clause = forward[w.clause];
+    for (clause_ref& c : learnts_) c = forward[c];
+    for (lit l : trail_) {
+        std::uint32_t& r = vars_[l.variable()].reason;
+        if (r != reason_none && !is_binary_reason(r)) r = forward[r];
+    }
+    forward.clear();
+}
+
+} // namespace hybrid::sat

@@ -1,0 +1,1 @@
+hybrid_add_tool(hybrid-sat hybrid-sat.cpp)
