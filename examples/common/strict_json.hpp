@@ -127,7 +127,13 @@ Cell to_cell(const json& j, const std::string& source, const std::string& field)
 /// "[x, y]", as cells appear in messages.
 template <typename Cell>
 std::string cell_text(const Cell& c) {
-    return "[" + std::to_string(c.x) + ", " + std::to_string(c.y) + "]";
+    // Appended piecewise: GCC 12 reports a false -Wrestrict for "[" + std::to_string(...).
+    std::string text = "[";
+    text += std::to_string(c.x);
+    text += ", ";
+    text += std::to_string(c.y);
+    text += ']';
+    return text;
 }
 
 /// The file name without directory and extension ("ll-03" for "a/b/ll-03.json").

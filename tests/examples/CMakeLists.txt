@@ -1,0 +1,4 @@
+hybrid_add_test(examples_legged_checks legged_checks.cpp)
+hybrid_add_test(examples_legged_load legged_load.cpp)
+hybrid_add_test(examples_manipulation_checks manipulation_checks.cpp)
+hybrid_add_test(examples_manipulation_load manipulation_load.cpp)
