@@ -11,6 +11,10 @@
 //         }
 //         static bool feasible(const instance&, int l, std::span<const int> v);
 //     };
+// A check may also declare guards, `r.template guard<grounded>(true, l)`: it
+// applies only to states where they hold (they are not inputs of feasible).
+// `static constexpr bool object_independent = true` says that the answer does
+// not depend on the object, so that all objects share one cache.
 // Each read contributes one value: 0/1 for a boolean fluent, the value's index
 // for a functional one. Optional: `static std::vector<std::uint8_t>
 // precompute(const instance&, int object)`, a dedicated batch computation of the
@@ -43,6 +47,13 @@ concept check_type = requires(const Instance& in, std::span<const int> v) {
     { C::name } -> std::convertible_to<std::string_view>;
     { C::feasible(in, 0, v) } -> std::convertible_to<bool>;
 };
+
+template <class C> constexpr bool object_independent_v = [] {
+    if constexpr (requires { C::object_independent; })
+        return static_cast<bool>(C::object_independent);
+    else
+        return false;
+}();
 
 template <class C, class Instance>
 concept batch_precomputed = requires(const Instance& in) {

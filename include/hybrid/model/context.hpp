@@ -276,7 +276,7 @@ public:
 /// What a check reads: `read<F>(args...)` appends one input.
 template <class D> class reads_context {
 public:
-    reads_context(const layout<D>& l, std::vector<check_input>& out) : layout_(&l), out_(&out) {}
+    reads_context(const layout<D>& l, ground_check& out) : layout_(&l), out_(&out) {}
     const typename D::instance& instance() const { return *layout_->in; }
     template <class Set> int count() const { return object_count<Set>(instance()); }
 
@@ -285,12 +285,21 @@ public:
         static_assert(sizeof...(Args) == detail::arity<typename F::params>,
                       "hybrid: read<F>(args...) takes exactly the fluent's arguments (a functional fluent is read whole)");
         const auto& s = layout_->template shape<F>();
-        out_->push_back({layout_->template row_atom<F>(args...), is_functional_v<F> ? s.values : 0});
+        out_->inputs.push_back({layout_->template row_atom<F>(args...), is_functional_v<F> ? s.values : 0});
+    }
+
+    /// The check applies only where boolean fluent F(args...) has value `holds`.
+    template <class F, class... Args> void guard(bool holds, Args... args) {
+        HYBRID_REQUIRE_FLUENT(F);
+        static_assert(!is_functional_v<F>, "hybrid: guard<F> takes a boolean fluent");
+        static_assert(sizeof...(Args) == detail::arity<typename F::params>,
+                      "hybrid: guard<F>(holds, args...) takes exactly the fluent's arguments");
+        out_->guards.push_back({layout_->template row_atom<F>(args...), !holds});
     }
 
 private:
     const layout<D>* layout_;
-    std::vector<check_input>* out_;
+    ground_check* out_;
 };
 
 #undef HYBRID_REQUIRE_FLUENT

@@ -25,6 +25,13 @@ inline void read_inputs(const ground_check& c, const std::vector<bool>& state, s
     }
 }
 
+/// Whether the ground check applies to `state` (all its guards hold).
+inline bool applies(const ground_check& c, const std::vector<bool>& state) {
+    for (literal g : c.guards)
+        if (state[g.index] == g.negated) return false;
+    return true;
+}
+
 /// Calls the feasibility function of check type number `kind` of the domain.
 template <class D>
 bool evaluate_check(const typename D::instance& in, std::int32_t kind, int object, std::span<const int> values) {

@@ -50,10 +50,13 @@ struct check_input {
 };
 
 /// One grounded check: check type `kind` (index in the domain's check list),
-/// split on `object` (0 when not split), reading `inputs` in one state.
+/// split on `object` (0 when not split), reading `inputs` in one state. The
+/// check applies only to states where every guard literal holds (L_leg: the
+/// leg is grounded).
 struct ground_check {
     std::int32_t kind = 0;
     std::int32_t object = 0;
+    std::vector<literal> guards;
     std::vector<check_input> inputs;
 };
 

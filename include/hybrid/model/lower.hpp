@@ -45,7 +45,6 @@ decltype(auto) apply_args(F&& f, const std::vector<int>& a, std::index_sequence<
 
 template <class D> ground_problem lower(const typename D::instance& in) {
     static_assert(check_domain<D>());
-    using instance = typename D::instance;
     layout<D> lay(in);
     ground_problem g;
     g.num_atoms = lay.num_atoms;
@@ -133,8 +132,8 @@ template <class D> ground_problem lower(const typename D::instance& in) {
         g.check_names.emplace_back(C::name);
         int objects = object_count<check_split_t<C>>(in);
         for (int o = 0; o < objects; ++o) {
-            ground_check gc{kind, o, {}};
-            reads_context<D> r(lay, gc.inputs);
+            ground_check gc{kind, o, {}, {}};
+            reads_context<D> r(lay, gc);
             if constexpr (requires { C::reads(r, o); })
                 C::reads(r, o);
             else

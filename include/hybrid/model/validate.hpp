@@ -22,6 +22,7 @@ std::optional<std::string> validate(const typename D::instance& in, const ground
     std::vector<int> values;
     for (std::size_t t = 0; t < history.size(); ++t)
         for (const auto& c : g.checks) {
+            if (!applies(c, history[t])) continue;
             read_inputs(c, history[t], values);
             if (!evaluate_check<D>(in, c.kind, c.object, values))
                 return "S" + std::to_string(t) + ": check " + g.check_names[c.kind] + " (object " +

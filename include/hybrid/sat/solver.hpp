@@ -35,6 +35,10 @@
 
 namespace hybrid::sat {
 
+namespace detail {
+struct solver_internals; // white-box access for the unit tests (tests/sat/internals.hpp); no API promise
+} // namespace detail
+
 /// What a clause added during search may become: learnt clauses may be deleted by
 /// reduction; permanent ones never are (they count as irredundant).
 enum class clause_kind { learnt, permanent };
@@ -92,6 +96,7 @@ public:
     std::uint64_t count_models(std::span<const var> projection, std::uint64_t limit = 0);
 
 private:
+    friend struct detail::solver_internals;
     static constexpr bool is_plain = std::is_void_v<Propagator>;
     using propagator_pointer = std::conditional_t<is_plain, no_propagator, Propagator*>;
     static constexpr bool hook_assignment = detail::notifies_assignment<Propagator, solver>;

@@ -2,6 +2,7 @@
 // Plain-integer vocabulary of the SAT layer: variables, literals, truth values.
 // A variable is an index 0..n-1; a literal is 2·var + sign (MiniSat's encoding),
 // so that a literal indexes per-literal arrays (watches) directly.
+#include <compare>
 #include <cstdint>
 #include <cstdlib>
 

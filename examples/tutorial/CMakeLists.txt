@@ -1,0 +1,5 @@
+add_executable(tutorial main.cpp)
+target_link_libraries(tutorial PRIVATE hybrid_dev)
+if(HYBRID_BUILD_TESTS)
+  add_test(NAME example.tutorial COMMAND tutorial)
+endif()

@@ -1,0 +1,51 @@
+#pragma once
+// The paper's measures (DESIGN.md, "Statistics"), per check and in total.
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <sys/resource.h>
+
+namespace hybrid {
+
+struct check_statistics {
+    std::string name;
+    std::string strategy;        ///< none, pre, int, filt, repl
+    std::uint64_t count = 0;     ///< distinct inputs computed (a cache hit is not counted)
+    std::uint64_t cache_hits = 0;
+    double seconds = 0;          ///< time inside the check, precomputation included
+    std::uint64_t nogoods = 0;   ///< clauses this check added (Interleaved, Replan)
+};
+
+struct statistics {
+    double time_first = -1;       ///< seconds to the first feasible plan (-1: none found)
+    double time_all = 0;          ///< seconds to the end of the run
+    double ll_time = 0;           ///< seconds in low-level checks
+    std::uint64_t ll_count = 0;   ///< distinct checks computed
+    std::vector<check_statistics> checks;
+    std::uint64_t infeasible_first = 0;  ///< infeasible candidates before the first feasible plan
+    std::uint64_t infeasible_all = 0;    ///< infeasible candidates in the whole run
+    std::uint64_t plans = 0;             ///< feasible plans found
+    double feasible_pct = 0;             ///< plans / (plans + infeasible_all), in percent
+    double peak_rss_mb = 0;
+    bool timed_out = false;
+    int horizon = -1;                    ///< makespan of the plans (the smallest one, incrementally)
+    // search effort
+    double encode_seconds = 0, precompute_seconds = 0;
+    std::uint64_t solves = 0, restarts = 0, decisions = 0, conflicts = 0, propagations = 0;
+    std::uint64_t variables = 0, clauses = 0;
+};
+
+/// Peak resident set of this process, in MiB.
+inline double peak_rss_mb() {
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
+}
+
+inline const char* strategy_name(int kind) {
+    static const char* names[] = {"none", "pre", "int", "filt", "repl"};
+    return names[kind];
+}
+
+} // namespace hybrid

@@ -1,0 +1,135 @@
+#pragma once
+// One cache of check results per check, shared by every strategy, and the only
+// place where user checks are called: it counts distinct computations, times
+// them, and turns an exception into a check_error naming the check and input.
+#include <chrono>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "../error.hpp"
+#include "../model/evaluate.hpp"
+#include "../model/ground.hpp"
+#include "../stats.hpp"
+
+namespace hybrid::strategy {
+
+template <class D> class check_cache {
+public:
+    using instance = typename D::instance;
+
+    check_cache(const instance& in, const model::ground_problem& g, statistics& stats)
+        : in_(&in), g_(&g), stats_(&stats) {
+        std::vector<std::int32_t> slot_of_kind(g.check_names.size(), -1);
+        std::vector<bool> independent(g.check_names.size(), false);
+        std::size_t k = 0;
+        for_each_type<typename D::checks>([&]<class C>(C*) { independent[k++] = object_independent_v<C>; });
+        for (const auto& c : g.checks) {
+            std::uint64_t space = 1;
+            for (const auto& x : c.inputs) {
+                if (space > UINT64_MAX / static_cast<std::uint64_t>(x.domain()))
+                    throw usage_error("check '" + g.check_names[c.kind] + "': its input space is too large to index");
+                space *= static_cast<std::uint64_t>(x.domain());
+            }
+            if (independent[c.kind] && slot_of_kind[c.kind] >= 0) {
+                slot_.push_back(slot_of_kind[c.kind]);
+                if (space_[slot_of_kind[c.kind]] != space)
+                    throw usage_error("check '" + g.check_names[c.kind] +
+                                      "' says it is object_independent but its objects read differently shaped inputs");
+            } else {
+                slot_.push_back(static_cast<std::int32_t>(tables_.size()));
+                if (independent[c.kind]) slot_of_kind[c.kind] = slot_.back();
+                tables_.emplace_back();
+                space_.push_back(space);
+            }
+        }
+    }
+
+    /// Index of a value tuple in the input space of ground check `c` (first input slowest).
+    std::uint64_t key(std::int32_t c, std::span<const int> values) const {
+        std::uint64_t k = 0;
+        const auto& in = g_->checks[c].inputs;
+        for (std::size_t i = 0; i < in.size(); ++i) k = k * static_cast<std::uint64_t>(in[i].domain()) + values[i];
+        return k;
+    }
+    std::uint64_t space(std::int32_t c) const { return space_[slot_[c]]; }
+
+    /// The check's answer on `values`, computed once per distinct input.
+    bool feasible(std::int32_t c, std::span<const int> values) {
+        auto& table = tables_[slot_[c]];
+        std::uint64_t k = key(c, values);
+        auto& st = stats_->checks[g_->checks[c].kind];
+        if (auto it = table.find(k); it != table.end()) {
+            ++st.cache_hits;
+#ifndef NDEBUG
+            // Debug builds recompute now and then: a check must be a function of its inputs.
+            if ((st.cache_hits & 63) == 0 && compute(c, values) != it->second)
+                throw check_error("check '" + g_->check_names[g_->checks[c].kind] +
+                                  "' gave two different answers for " + describe(c, values));
+#endif
+            return it->second;
+        }
+        auto t0 = std::chrono::steady_clock::now();
+        bool r = compute(c, values);
+        double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        st.seconds += dt;
+        stats_->ll_time += dt;
+        ++st.count;
+        ++stats_->ll_count;
+        table.emplace(k, r);
+        return r;
+    }
+
+    /// Records results computed outside (a dedicated batch precomputation).
+    void record_batch(std::int32_t c, const std::vector<std::uint8_t>& results, double seconds) {
+        auto& table = tables_[slot_[c]];
+        auto& st = stats_->checks[g_->checks[c].kind];
+        std::uint64_t fresh = 0;
+        for (std::uint64_t k = 0; k < results.size(); ++k) fresh += table.emplace(k, results[k] != 0).second;
+        st.count += fresh;
+        stats_->ll_count += fresh;
+        st.seconds += seconds;
+        stats_->ll_time += seconds;
+    }
+    bool cached(std::int32_t c, std::uint64_t k, bool& out) const {
+        const auto& table = tables_[slot_[c]];
+        auto it = table.find(k);
+        if (it == table.end()) return false;
+        out = it->second;
+        return true;
+    }
+
+    std::string describe(std::int32_t c, std::span<const int> values) const {
+        const auto& gc = g_->checks[c];
+        std::string s = "object " + std::to_string(gc.object) + ", input (";
+        for (std::size_t i = 0; i < values.size(); ++i) {
+            const auto& x = gc.inputs[i];
+            s += (i ? ", " : "") +
+                 (x.size == 0 ? g_->atom_names[x.first] + "=" + std::to_string(values[i]) : g_->atom_names[x.first + values[i]]);
+        }
+        return s + ")";
+    }
+
+private:
+    bool compute(std::int32_t c, std::span<const int> values) const {
+        const auto& gc = g_->checks[c];
+        try {
+            return model::evaluate_check<D>(*in_, gc.kind, gc.object, values);
+        } catch (const std::exception& e) {
+            throw check_error("check '" + g_->check_names[gc.kind] + "' threw on " + describe(c, values) + ": " + e.what());
+        } catch (...) {
+            throw check_error("check '" + g_->check_names[gc.kind] + "' threw on " + describe(c, values));
+        }
+    }
+
+    const instance* in_;
+    const model::ground_problem* g_;
+    statistics* stats_;
+    std::vector<std::int32_t> slot_;  // per ground check: its table
+    std::vector<std::unordered_map<std::uint64_t, bool>> tables_;
+    std::vector<std::uint64_t> space_;
+};
+
+} // namespace hybrid::strategy

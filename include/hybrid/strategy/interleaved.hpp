@@ -1,0 +1,192 @@
+#pragma once
+// Interleaved: the checks run inside the SAT search, as a propagator of the
+// search template (sat/propagator.hpp). Each (ground check, state) pair is a
+// slot that watches its input atoms; the moment all inputs are assigned (and
+// its guards hold) the check is evaluated — cached — and a failure becomes the
+// nogood over exactly those input literals, a conflict the search backjumps
+// from. With look-ahead, a slot with one input left rules out the failing
+// values of that input by propagation. Total assignments are vetted too.
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "../encode/encoder.hpp"
+#include "../sat/types.hpp"
+#include "check_cache.hpp"
+#include "pre.hpp"
+
+namespace hybrid::strategy {
+
+template <class D> class check_propagator {
+public:
+    check_propagator(const model::ground_problem& g, check_cache<D>& cache, std::vector<char> interleaved,
+                     std::vector<char> lookahead)
+        : g_(&g), cache_(&cache), interleaved_(std::move(interleaved)), lookahead_(std::move(lookahead)) {}
+
+    /// Watch the checks of state t (call once per state, in order).
+    template <class Solver> void add_state(Solver& s, const encode::encoder& enc, int t) {
+        for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
+            const auto& gc = g_->checks[c];
+            if (!interleaved_[gc.kind]) continue;
+            std::int32_t id = static_cast<std::int32_t>(slots_.size());
+            slot sl;
+            sl.check = c;
+            sl.state = t;
+            sl.first_value = static_cast<std::int32_t>(values_.size());
+            values_.resize(values_.size() + gc.inputs.size(), -1);
+            slots_.push_back(sl);
+            for (std::size_t gi = 0; gi < gc.guards.size(); ++gi)
+                watch(s, enc.state_var(t, gc.guards[gi].index), {id, -1, gc.guards[gi].negated ? 0 : 1});
+            for (std::size_t i = 0; i < gc.inputs.size(); ++i) {
+                const auto& x = gc.inputs[i];
+                if (x.size == 0)
+                    watch(s, enc.state_var(t, x.first), {id, static_cast<std::int32_t>(i), -1});
+                else
+                    for (int v = 0; v < x.size; ++v)
+                        watch(s, enc.state_var(t, x.first + v), {id, static_cast<std::int32_t>(i), v});
+            }
+        }
+        encoder_ = &enc;
+    }
+
+    // --- the propagator callbacks (sat/propagator.hpp) ---
+    template <class Solver> void notify_assignment(Solver& s, sat::lit l) {
+        const sat::var v = l.variable();
+        const int level = s.level(v);
+        for (const watcher& w : watchers_[v]) {
+            slot& sl = slots_[w.slot];
+            if (w.input < 0) {  // a guard: w.value is the value for which it holds
+                const bool holds = (l.negated() ? 0 : 1) == w.value;
+                ++(holds ? sl.guards_true : sl.guards_false);
+                trail_.push_back({w.slot, holds ? guard_held : guard_failed, level});
+            } else if (w.value < 0) {  // boolean input
+                values_[sl.first_value + w.input] = l.negated() ? 0 : 1;
+                ++sl.assigned;
+                trail_.push_back({w.slot, w.input, level});
+            } else if (!l.negated()) {  // functional input: its value atom became true
+                values_[sl.first_value + w.input] = w.value;
+                ++sl.assigned;
+                trail_.push_back({w.slot, w.input, level});
+            } else {
+                continue;
+            }
+            const auto& gc = g_->checks[sl.check];
+            if (sl.guards_false == 0 && sl.guards_true == static_cast<int>(gc.guards.size())) {
+                int missing = static_cast<int>(gc.inputs.size()) - sl.assigned;
+                if (missing == 0 || (missing == 1 && lookahead_[gc.kind])) queue_.push_back(w.slot);
+            }
+        }
+    }
+
+    template <class Solver> void notify_backtrack(Solver&, int level) {
+        while (!trail_.empty() && trail_.back().level > level) {
+            const auto e = trail_.back();
+            trail_.pop_back();
+            slot& sl = slots_[e.slot];
+            if (e.input == guard_held) {
+                --sl.guards_true;
+            } else if (e.input == guard_failed) {
+                --sl.guards_false;
+            } else {
+                values_[sl.first_value + e.input] = -1;
+                --sl.assigned;
+            }
+        }
+        // Queued slots stay queued: examine() skips those no longer complete.
+    }
+
+    template <class Solver> void propagate(Solver& s) {
+        while (!queue_.empty()) {
+            std::int32_t id = queue_.back();
+            queue_.pop_back();
+            if (examine(s, id)) return;  // a conflict: let the search resolve it first
+        }
+    }
+
+    template <class Solver> bool check_model(Solver& s) {
+        for (std::int32_t id = 0; id < static_cast<std::int32_t>(slots_.size()); ++id)
+            if (examine(s, id)) return false;
+        return true;
+    }
+
+    std::uint64_t nogoods() const { return nogoods_; }
+
+private:
+    struct slot {
+        std::int32_t check = 0, state = 0, first_value = 0;
+        int assigned = 0, guards_true = 0, guards_false = 0;
+    };
+    struct watcher {
+        std::int32_t slot, input, value;  // input -1: a guard
+    };
+    struct trail_entry {
+        std::int32_t slot, input;  // input, or guard_held / guard_failed
+        int level;
+    };
+    static constexpr std::int32_t guard_held = -1, guard_failed = -2;
+
+    template <class Solver> void watch(Solver& s, sat::var v, watcher w) {
+        if (static_cast<std::size_t>(v) >= watchers_.size()) watchers_.resize(v + 1);
+        watchers_[v].push_back(w);
+        s.observe(v);
+    }
+
+    sat::lit input_lit(const slot& sl, std::size_t i, int value) const {
+        const auto& x = g_->checks[sl.check].inputs[i];
+        auto l = detail::input_literal(x, value, true);
+        return encoder_->state_lit(sl.state, l);
+    }
+
+    /// Evaluates a complete slot (or looks ahead on a slot missing one input);
+    /// true when it added a conflicting clause.
+    template <class Solver> bool examine(Solver& s, std::int32_t id) {
+        const slot& sl = slots_[id];
+        const auto& gc = g_->checks[sl.check];
+        if (sl.guards_false > 0 || sl.guards_true != static_cast<int>(gc.guards.size())) return false;
+        const int m = static_cast<int>(gc.inputs.size());
+        std::span<int> vals(values_.data() + sl.first_value, m);
+        if (sl.assigned == m) {
+            if (cache_->feasible(sl.check, vals)) return false;
+            clause_.clear();
+            for (auto g : gc.guards) clause_.push_back(~encoder_->state_lit(sl.state, g));
+            for (int i = 0; i < m; ++i) clause_.push_back(~input_lit(sl, i, vals[i]));
+            s.add_clause_during_search(clause_);
+            ++nogoods_;
+            return true;
+        }
+        if (sl.assigned != m - 1 || !lookahead_[gc.kind]) return false;
+        int missing = 0;
+        while (vals[missing] >= 0) ++missing;
+        for (int v = 0; v < gc.inputs[missing].domain(); ++v) {
+            sat::lit option = input_lit(sl, missing, v);
+            if (s.value(option) == sat::lbool::false_) continue;
+            vals[missing] = v;
+            bool ok = cache_->feasible(sl.check, vals);
+            vals[missing] = -1;
+            if (ok) continue;
+            clause_.clear();
+            for (auto g : gc.guards) clause_.push_back(~encoder_->state_lit(sl.state, g));
+            for (int i = 0; i < m; ++i)
+                if (i != missing) clause_.push_back(~input_lit(sl, i, vals[i]));
+            clause_.push_back(~option);
+            s.add_clause_during_search(clause_);
+            ++nogoods_;
+            if (s.value(option) == sat::lbool::true_) return true;
+        }
+        return false;
+    }
+
+    const model::ground_problem* g_;
+    check_cache<D>* cache_;
+    const encode::encoder* encoder_ = nullptr;
+    std::vector<char> interleaved_, lookahead_;
+    std::vector<slot> slots_;
+    std::vector<int> values_;
+    std::vector<std::vector<watcher>> watchers_;
+    std::vector<trail_entry> trail_;
+    std::vector<std::int32_t> queue_;
+    std::vector<sat::lit> clause_;
+    std::uint64_t nogoods_ = 0;
+};
+
+} // namespace hybrid::strategy

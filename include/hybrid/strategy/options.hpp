@@ -1,0 +1,36 @@
+#pragma once
+// What a planner is asked to do, and what it answers.
+#include <atomic>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "../model/plan.hpp"
+#include "../stats.hpp"
+
+namespace hybrid {
+
+enum class mode : std::uint8_t {
+    first,  ///< stop at the first feasible plan
+    all,    ///< every feasible plan at the makespan, up to max_plans
+};
+
+struct solve_options {
+    hybrid::mode mode = mode::first;
+    std::uint64_t max_plans = 10000;          ///< the cap of ALL (the paper's 10 000)
+    double timeout = 0;                       ///< wall seconds for the whole run, 0 = none
+    int makespan = -1;                        ///< -1: the instance's horizon
+    int incremental_max = -1;                 ///< >= 0: search the smallest makespan in 0..incremental_max
+    int batch = 8;                            ///< Replan batch mode: candidates refuted per restart
+    std::uint64_t pre_limit = std::uint64_t{1} << 24;  ///< the largest input space Pre accepts
+    bool keep_plans = true;                   ///< keep the plans in the result (not only their count)
+    const std::atomic<bool>* interrupt = nullptr;       ///< set it to stop the run (partial statistics)
+    std::function<void(const plan&)> on_plan = {};         ///< called on each feasible plan
+};
+
+struct solve_result {
+    std::vector<plan> plans;
+    statistics stats;
+};
+
+} // namespace hybrid

@@ -1,0 +1,126 @@
+#pragma once
+// Pre: every input of the check is evaluated before the search (or by the
+// check's dedicated batch precomputation), and the failing ones are forbidden
+// in every state. Compact form: for each value tuple of all inputs but one (the
+// support input, the one with the largest domain), one support clause listing
+// the support values that pass — or, when fewer fail than pass, one short
+// clause per failing value.
+#include <chrono>
+#include <cstdint>
+#include <map>
+#include <vector>
+
+#include "../error.hpp"
+#include "../model/check.hpp"
+#include "check_cache.hpp"
+
+namespace hybrid::strategy {
+
+/// The input table of ground check c: 1 where the check passes (first input slowest).
+template <class D>
+std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const model::ground_problem& g,
+                                           check_cache<D>& cache, std::int32_t c, std::uint64_t limit) {
+    const auto& gc = g.checks[c];
+    const std::uint64_t space = cache.space(c);
+    if (space > limit)
+        throw usage_error("Pre on check '" + g.check_names[gc.kind] + "': its input space has " + std::to_string(space) +
+                          " inputs, more than the limit of " + std::to_string(limit) +
+                          "; use int, filt or repl for this check");
+    std::vector<std::uint8_t> table;
+    bool batched = false;
+    std::int32_t kind = 0;
+    for_each_type<typename D::checks>([&]<class C>(C*) {
+        if (kind++ != gc.kind) return;
+        if constexpr (batch_precomputed<C, typename D::instance>) {
+            auto t0 = std::chrono::steady_clock::now();
+            try {
+                table = C::precompute(in, gc.object);
+            } catch (const std::exception& e) {
+                throw check_error("check '" + std::string(C::name) + "' threw in its batch precomputation (object " +
+                                  std::to_string(gc.object) + "): " + e.what());
+            }
+            double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            if (table.size() != space)
+                throw check_error("check '" + std::string(C::name) + "': its batch precomputation returned " +
+                                  std::to_string(table.size()) + " results for " + std::to_string(space) + " inputs");
+            cache.record_batch(c, table, dt);
+            batched = true;
+        }
+    });
+    if (batched) return table;
+    table.resize(space);
+    std::vector<int> values(gc.inputs.size(), 0);
+    for (std::uint64_t k = 0; k < space; ++k) {
+        table[k] = cache.feasible(c, values);
+        for (std::size_t i = values.size(); i-- > 0;) {  // next tuple, last input fastest
+            if (++values[i] < gc.inputs[i].domain()) break;
+            values[i] = 0;
+        }
+    }
+    return table;
+}
+
+namespace detail {
+inline model::literal input_literal(const model::check_input& x, int value, bool holds) {
+    // The literal "input has value `value`" (holds) or its negation.
+    if (x.size == 0) return {x.first, (value == 1) != holds};
+    return {x.first + value, !holds};
+}
+} // namespace detail
+
+/// The clauses (over one state) that forbid every failing input of ground check c.
+inline std::vector<std::vector<model::literal>> support_clauses(const model::ground_check& gc,
+                                                                const std::vector<std::uint8_t>& table) {
+    std::vector<std::vector<model::literal>> out;
+    const std::size_t m = gc.inputs.size();
+    if (m == 0) {
+        if (!table.empty() && !table[0]) {
+            std::vector<model::literal> c;
+            for (auto g : gc.guards) c.push_back(!g);
+            out.push_back(std::move(c));
+        }
+        return out;
+    }
+    std::size_t s = 0;  // the support input: largest domain, the last one on ties
+    for (std::size_t i = 0; i < m; ++i)
+        if (gc.inputs[i].domain() >= gc.inputs[s].domain()) s = i;
+    const int ds = gc.inputs[s].domain();
+    std::vector<std::uint64_t> stride(m, 1);
+    for (std::size_t i = m - 1; i-- > 0;) stride[i] = stride[i + 1] * gc.inputs[i + 1].domain();
+    std::uint64_t rest_count = table.size() / ds;
+    std::vector<int> rest(m, 0);  // value tuple with rest[s] unused
+    std::vector<int> pass, fail;
+    for (std::uint64_t r = 0; r < rest_count; ++r) {
+        std::uint64_t base = 0;
+        for (std::size_t i = 0; i < m; ++i)
+            if (i != s) base += rest[i] * stride[i];
+        pass.clear();
+        fail.clear();
+        for (int v = 0; v < ds; ++v) (table[base + v * stride[s]] ? pass : fail).push_back(v);
+        if (!fail.empty()) {
+            std::vector<model::literal> prefix;
+            for (auto g : gc.guards) prefix.push_back(!g);
+            for (std::size_t i = 0; i < m; ++i)
+                if (i != s) prefix.push_back(detail::input_literal(gc.inputs[i], rest[i], false));
+            if (pass.size() + 1 <= fail.size() * prefix.size() + fail.size() || gc.inputs[s].size == 0) {
+                auto c = prefix;
+                for (int v : pass) c.push_back(detail::input_literal(gc.inputs[s], v, true));
+                out.push_back(std::move(c));
+            } else {
+                for (int v : fail) {
+                    auto c = prefix;
+                    c.push_back(detail::input_literal(gc.inputs[s], v, false));
+                    out.push_back(std::move(c));
+                }
+            }
+        }
+        for (std::size_t i = m; i-- > 0;) {  // next tuple of the other inputs
+            if (i == s) continue;
+            if (++rest[i] < gc.inputs[i].domain()) break;
+            rest[i] = 0;
+        }
+    }
+    return out;
+}
+
+} // namespace hybrid::strategy
