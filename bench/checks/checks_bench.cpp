@@ -53,7 +53,7 @@ void bench_balance() {
         const auto start = clock_type::now();
         for (int r = 0; r < rounds; ++r)
             for (const auto& s : states)
-                passed += legged::balance(std::span(s.legs.data(), grounded), s.cm);
+                passed += legged::balanced(std::span(s.legs.data(), grounded), s.cm);
         const double t = seconds_since(start);
         const double calls = double(rounds) * states.size();
         std::printf("L_bal, %zu grounded legs: %.1f ns per call, %.2f heap allocations per call (%zu of %.0f pass)\n",

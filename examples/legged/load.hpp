@@ -77,11 +77,11 @@ inline instance parse_instance(const nlohmann::json& j, const std::string& sourc
 
     // The initial state: all legs grounded, so both checks apply to all four.
     for (std::size_t i = 0; i < in.legs.size(); ++i)
-        if (!leg_reach(in.geo, in.legs[i], in.cm))
+        if (!leg_in_reach(in.geo, in.legs[i], in.cm))
             fail(source, element_name("legs", i),
                  "initial state fails L_leg: cell " + cell_text(in.legs[i]) + " is out of reach of the CM at " +
                      cell_text(in.cm));
-    if (!balance(in.legs, in.cm))
+    if (!balanced(in.legs, in.cm))
         fail(source, "cm",
              "initial state fails L_bal: " + cell_text(in.cm) +
                  " is not strictly inside the support polygon of the legs");

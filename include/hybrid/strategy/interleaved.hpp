@@ -51,31 +51,8 @@ public:
 
     // --- the propagator callbacks (sat/propagator.hpp) ---
     template <class Solver> void notify_assignment(Solver& s, sat::lit l) {
-        const sat::var v = l.variable();
-        const int level = s.level(v);
-        for (const watcher& w : watchers_[v]) {
-            slot& sl = slots_[w.slot];
-            if (w.input < 0) {  // a guard: w.value is the value for which it holds
-                const bool holds = (l.negated() ? 0 : 1) == w.value;
-                ++(holds ? sl.guards_true : sl.guards_false);
-                trail_.push_back({w.slot, holds ? guard_held : guard_failed, level});
-            } else if (w.value < 0) {  // boolean input
-                values_[sl.first_value + w.input] = l.negated() ? 0 : 1;
-                ++sl.assigned;
-                trail_.push_back({w.slot, w.input, level});
-            } else if (!l.negated()) {  // functional input: its value atom became true
-                values_[sl.first_value + w.input] = w.value;
-                ++sl.assigned;
-                trail_.push_back({w.slot, w.input, level});
-            } else {
-                continue;
-            }
-            const auto& gc = g_->checks[sl.check];
-            if (sl.guards_false == 0 && sl.guards_true == static_cast<int>(gc.guards.size())) {
-                int missing = static_cast<int>(gc.inputs.size()) - sl.assigned;
-                if (missing == 0 || (missing == 1 && lookahead_[gc.kind])) queue_.push_back(w.slot);
-            }
-        }
+        const int level = s.level(l.variable());
+        for (const watcher& w : watchers_[l.variable()]) apply(w, l, level);
     }
 
     template <class Solver> void notify_backtrack(Solver&, int level) {
@@ -127,8 +104,35 @@ private:
 
     template <class Solver> void watch(Solver& s, sat::var v, watcher w) {
         if (static_cast<std::size_t>(v) >= watchers_.size()) watchers_.resize(v + 1);
+        s.observe(v);  // before the watcher exists: its notification of a set value is ours to apply
         watchers_[v].push_back(w);
-        s.observe(v);
+        // Already assigned (at level 0, by the clauses added so far): apply it now.
+        if (s.value(v) != sat::lbool::undef)
+            apply(w, s.value(v) == sat::lbool::true_ ? sat::lit::positive(v) : sat::lit::negative(v), s.level(v));
+    }
+
+    void apply(const watcher& w, sat::lit l, int level) {
+        slot& sl = slots_[w.slot];
+        if (w.input < 0) {  // a guard: w.value is the value for which it holds
+            const bool holds = (l.negated() ? 0 : 1) == w.value;
+            ++(holds ? sl.guards_true : sl.guards_false);
+            trail_.push_back({w.slot, holds ? guard_held : guard_failed, level});
+        } else if (w.value < 0) {  // boolean input
+            values_[sl.first_value + w.input] = l.negated() ? 0 : 1;
+            ++sl.assigned;
+            trail_.push_back({w.slot, w.input, level});
+        } else if (!l.negated()) {  // functional input: its value atom became true
+            values_[sl.first_value + w.input] = w.value;
+            ++sl.assigned;
+            trail_.push_back({w.slot, w.input, level});
+        } else {
+            return;
+        }
+        const auto& gc = g_->checks[sl.check];
+        if (sl.guards_false == 0 && sl.guards_true == static_cast<int>(gc.guards.size())) {
+            int missing = static_cast<int>(gc.inputs.size()) - sl.assigned;
+            if (missing == 0 || (missing == 1 && lookahead_[gc.kind])) queue_.push_back(w.slot);
+        }
     }
 
     sat::lit input_lit(const slot& sl, std::size_t i, int value) const {

@@ -1,0 +1,127 @@
+#pragma once
+// Legged Locomotion (shared/domains/legged.md) in the library's domain language:
+// a four-legged robot lifts and places its legs and shifts its centre of mass
+// over a grid, under two checks: leg reach (per leg) and balance.
+#include <array>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include <hybrid/plan.hpp>
+
+#include "checks.hpp"
+#include "instance.hpp"
+
+namespace legged {
+
+struct leg : hybrid::fixed_objects<4> {};
+struct grid_cell {
+    static int count(const instance& in) { return in.cells(); }
+    static std::string label(const instance& in, int i) {
+        cell c = in.cell_at(i);
+        return std::to_string(c.x) + "," + std::to_string(c.y);
+    }
+};
+
+struct leg_at : hybrid::functional_fluent<hybrid::args<leg>, grid_cell> { static constexpr std::string_view name = "leg_at"; };
+struct grounded : hybrid::boolean_fluent<hybrid::args<leg>> { static constexpr std::string_view name = "ground"; };
+struct cm_at : hybrid::functional_fluent<hybrid::args<>, grid_cell> { static constexpr std::string_view name = "cm_at"; };
+
+struct lift : hybrid::action<hybrid::args<leg>> {
+    static constexpr std::string_view name = "lift";
+    static void define(auto& a, int l) {
+        for (int k = 0; k < 4; ++k) a.require(a.template is<grounded>(k));
+        a.set(!a.template is<grounded>(l));
+    }
+};
+
+struct place : hybrid::action<hybrid::args<leg, grid_cell>> {
+    static constexpr std::string_view name = "place";
+    static bool applicable(const instance& in, int, int c) { return !in.is_blocked(in.cell_at(c)); }
+    static void define(auto& a, int l, int c) {
+        a.require(!a.template is<grounded>(l));
+        for (int k = 0; k < 4; ++k) a.require(!a.template is<leg_at>(k, c));  // no leg there, l included
+        a.set(a.template is<grounded>(l));
+        a.set(a.template is<leg_at>(l, c));
+    }
+};
+
+struct shift : hybrid::action<hybrid::args<grid_cell>> {
+    static constexpr std::string_view name = "shift";
+    static void define(auto& a, int c) {
+        const auto& in = a.instance();
+        const cell to = in.cell_at(c);
+        std::vector<hybrid::model::literal> from;  // the CM is on a neighbour of c
+        for (int dx = -1; dx <= 1; ++dx)
+            for (int dy = -1; dy <= 1; ++dy) {
+                cell n{to.x + dx, to.y + dy};
+                if ((dx || dy) && in.inside(n)) from.push_back(a.template is<cm_at>(in.index(n)));
+            }
+        a.require_any(std::move(from));
+        a.set(a.template is<cm_at>(c));
+    }
+};
+
+/// L_leg: a grounded leg's ground point is within leg_length of the CM.
+struct leg_reach {
+    static constexpr std::string_view name = "leg";
+    using per = leg;
+    static constexpr bool object_independent = true;  // the same geometry for every leg
+    static void reads(auto& r, int l) {
+        r.template guard<grounded>(true, l);
+        r.template read<leg_at>(l);
+        r.template read<cm_at>();
+    }
+    static bool feasible(const instance& in, int, std::span<const int> v) {
+        return legged::leg_in_reach(in.geo, in.cell_at(v[0]), in.cell_at(v[1]));
+    }
+};
+
+/// L_bal: the CM is strictly inside the support polygon of the grounded legs.
+struct balance {
+    static constexpr std::string_view name = "bal";
+    static void reads(auto& r) {
+        for (int l = 0; l < 4; ++l) r.template read<grounded>(l);
+        for (int l = 0; l < 4; ++l) r.template read<leg_at>(l);
+        r.template read<cm_at>();
+    }
+    static bool feasible(const instance& in, int, std::span<const int> v) {
+        std::array<cell, 4> feet;
+        std::size_t n = 0;
+        for (int l = 0; l < 4; ++l)
+            if (v[l]) feet[n++] = in.cell_at(v[4 + l]);
+        return legged::balanced(std::span<const cell>(feet.data(), n), in.cell_at(v[8]));
+    }
+};
+
+struct domain {
+    using instance = legged::instance;
+    using fluents = hybrid::list<leg_at, grounded, cm_at>;
+    using actions = hybrid::list<lift, place, shift>;
+    using checks = hybrid::list<leg_reach, balance>;
+
+    static void initial(auto& s) {
+        const auto& in = s.instance();
+        for (int l = 0; l < 4; ++l) {
+            s.set(s.template is<leg_at>(l, in.index(in.legs[l])));
+            s.set(s.template is<grounded>(l));
+        }
+        s.set(s.template is<cm_at>(in.index(in.cm)));
+    }
+    static void goal(auto& g) {
+        g.require(g.template is<cm_at>(g.instance().index(g.instance().goal)));
+        for (int l = 0; l < 4; ++l) g.require(g.template is<grounded>(l));
+    }
+    /// The four step shapes: {lift}, {place}, {shift}, {lift, shift}.
+    static void step_rules(auto& s) {
+        auto lifts = s.template all<lift>(), places = s.template all<place>(), shifts = s.template all<shift>();
+        s.at_most_one(lifts);
+        s.at_most_one(places);
+        s.at_most_one(shifts);
+        s.exclusive(places, lifts);
+        s.exclusive(places, shifts);
+        s.at_least_one(s.all_actions());
+    }
+};
+
+} // namespace legged
