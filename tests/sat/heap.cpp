@@ -1,0 +1,42 @@
+// The activity heap (sat/heap.hpp) against a sorted reference.
+#include <catch2/catch.hpp>
+
+#include <hybrid/sat/heap.hpp>
+#include <random>
+
+using namespace hybrid::sat;
+
+TEST_CASE("the heap pops variables by decreasing activity and follows increases", "[sat][heap]") {
+    std::mt19937_64 rng(3);
+    for (int round = 0; round < 50; ++round) {
+        const int n = 1 + static_cast<int>(rng() % 200);
+        std::vector<double> activity(n);
+        for (var v = 0; v < n; ++v) activity[v] = static_cast<double>(rng() % 1000) + v * 1e-6;  // distinct
+        var_heap heap;
+        for (var v = 0; v < n; ++v) heap.insert(v, activity);
+        REQUIRE(heap.valid(activity));
+        for (int k = 0; k < n; ++k) {
+            const var v = static_cast<var>(rng() % static_cast<unsigned>(n));
+            activity[v] += static_cast<double>(rng() % 500);
+            heap.increased(v, activity);
+        }
+        REQUIRE(heap.valid(activity));
+        std::vector<bool> popped(n, false);
+        double last = 1e300;
+        for (int k = 0; k < n; ++k) {
+            const var v = heap.pop(activity);
+            REQUIRE_FALSE(popped[v]);
+            popped[v] = true;
+            REQUIRE(activity[v] <= last);
+            last = activity[v];
+            REQUIRE_FALSE(heap.contains(v));
+            REQUIRE(heap.valid(activity));
+            if (k % 7 == 0) {  // re-insertion, as after backtracking
+                heap.insert(v, activity);
+                REQUIRE(heap.contains(v));
+                REQUIRE(heap.pop(activity) == v);  // it is again the maximum
+            }
+        }
+        REQUIRE(heap.empty());
+    }
+}

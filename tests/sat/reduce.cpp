@@ -1,0 +1,60 @@
+// Learnt-clause reduction (sat/reduce.hpp): core clauses and reasons survive, the worse
+// half of the local clauses goes, and references survive the compaction.
+#include <catch2/catch.hpp>
+
+#include "sat/internals.hpp"
+
+using namespace sat_test;
+
+TEST_CASE("reduce keeps core clauses and reasons, halves the local tier", "[sat][reduce]") {
+    solver<> s;
+    const int n = 40;
+    s.reserve_vars(n);
+    std::mt19937_64 rng(5);
+    std::vector<clause_ref> core, local;
+    for (int i = 0; i < 30; ++i) {
+        std::vector<lit> c;
+        for (int k = 0; k < 4; ++k) c.push_back(lit::make(static_cast<var>((5 * i + k) % (n - 1)) + 1, k & 1));
+        const unsigned lbd = i < 5 ? 2 : 10;
+        const clause_ref r = internals::add_learnt(s, c, lbd);
+        internals::set_activity(s, r, static_cast<float>(i));
+        (i < 5 ? core : local).push_back(r);
+    }
+    // Make the lowest-activity local clause the reason of an assignment: its first literal
+    // becomes true through it.
+    const clause_ref reason = local.front();
+    const lit implied = internals::arena(s).literal(reason, 0);
+    s.reserve_vars(n);
+    internals::decide(s, lit::positive(0));
+    internals::assign(s, implied, reason);
+    const std::size_t before = internals::learnts(s).size();
+    internals::reduce(s);
+    const auto& after = internals::learnts(s);
+    CHECK(after.size() == before - local.size() / 2 + 1);  // the locked one is spared
+    CHECK(s.stats().removed_clauses == local.size() / 2 - 1);
+    // The reason was forwarded by the compaction and still names the implied literal.
+    const std::uint32_t forwarded = internals::reason(s, implied.variable());
+    REQUIRE_FALSE(is_binary_reason(forwarded));
+    CHECK(internals::arena(s).literal(forwarded, 0) == implied);
+    unsigned core_left = 0;
+    for (clause_ref c : after) core_left += internals::arena(s).lbd(c) <= 2;
+    CHECK(core_left == core.size());
+}
+
+TEST_CASE("frequent reductions keep the search correct", "[sat][reduce]") {
+    std::mt19937_64 rng(17);
+    for (int round = 0; round < 20; ++round) {
+        const int n = 50;
+        const clause_list f = random_formula(rng, n, 213, 3, 3);
+        config c;
+        c.reduce_first = 20;
+        c.reduce_increment = 5;
+        solver<> a(c), b;
+        load(a, f, n);
+        load(b, f, n);
+        const result ra = a.solve(), rb = b.solve();
+        REQUIRE(ra == rb);
+        if (ra == result::sat) REQUIRE(satisfies(f, a.model()));
+        if (a.stats().conflicts > 100) CHECK(a.stats().reductions > 0);
+    }
+}
