@@ -1,0 +1,95 @@
+#pragma once
+// Strategy assignments written as text, for tools: "leg=pre,bal=int" or
+// "all=filt". Names: none, pre, int, int-la (Interleaved with look-ahead),
+// filt, repl (restart), repl-inc (incremental), repl-batch (batch of k).
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "../error.hpp"
+#include "policies.hpp"
+
+namespace hybrid {
+
+/// One check's strategy, as a run-time value.
+struct strategy_choice {
+    strategy_kind kind = strategy_kind::none;
+    bool lookahead = false;
+    replan_mode mode = replan_mode::restart;
+    bool operator==(const strategy_choice&) const = default;
+};
+
+inline constexpr std::string_view strategy_names[] = {"none", "pre", "int", "int-la", "filt", "repl", "repl-inc", "repl-batch"};
+
+inline strategy_choice parse_strategy_name(std::string_view s) {
+    if (s == "none") return {};
+    if (s == "pre") return {strategy_kind::pre};
+    if (s == "int") return {strategy_kind::interleaved};
+    if (s == "int-la") return {strategy_kind::interleaved, true};
+    if (s == "filt") return {strategy_kind::filter};
+    if (s == "repl") return {strategy_kind::replan};
+    if (s == "repl-inc") return {strategy_kind::replan, false, replan_mode::incremental};
+    if (s == "repl-batch") return {strategy_kind::replan, false, replan_mode::batch};
+    std::string known;
+    for (auto n : strategy_names) known += (known.empty() ? "" : ", ") + std::string(n);
+    throw input_error("unknown strategy '" + std::string(s) + "' (known: " + known + ")");
+}
+
+inline std::string strategy_label(const strategy_choice& c) {
+    switch (c.kind) {
+    case strategy_kind::none: return "none";
+    case strategy_kind::pre: return "pre";
+    case strategy_kind::interleaved: return c.lookahead ? "int-la" : "int";
+    case strategy_kind::filter: return "filt";
+    case strategy_kind::replan:
+        return c.mode == replan_mode::restart ? "repl" : c.mode == replan_mode::incremental ? "repl-inc" : "repl-batch";
+    }
+    return "none";
+}
+
+/// The choice per check (in the order of `check_names`) that `spec` assigns;
+/// checks it does not name get none. Errors name the offending part.
+inline std::vector<strategy_choice> parse_strategy_spec(std::string_view spec, const std::vector<std::string>& check_names) {
+    std::vector<strategy_choice> out(check_names.size());
+    std::vector<bool> named(check_names.size(), false);
+    if (spec.empty()) throw input_error("--strategy: empty strategy assignment (e.g. all=int)");
+    std::size_t pos = 0;
+    while (pos <= spec.size()) {
+        std::size_t end = spec.find(',', pos);
+        if (end == std::string_view::npos) end = spec.size();
+        std::string_view part = spec.substr(pos, end - pos);
+        std::size_t eq = part.find('=');
+        if (eq == std::string_view::npos || eq == 0 || eq + 1 == part.size())
+            throw input_error("--strategy: '" + std::string(part) + "' is not CHECK=STRATEGY");
+        std::string_view check = part.substr(0, eq);
+        strategy_choice c = parse_strategy_name(part.substr(eq + 1));
+        if (check == "all") {
+            for (std::size_t k = 0; k < out.size(); ++k)
+                if (!named[k]) out[k] = c;
+        } else {
+            std::size_t k = 0;
+            while (k < check_names.size() && check_names[k] != check) ++k;
+            if (k == check_names.size()) {
+                std::string known;
+                for (const auto& n : check_names) known += (known.empty() ? "" : ", ") + n;
+                throw input_error("--strategy: the domain has no check '" + std::string(check) + "' (its checks: " + known + ")");
+            }
+            if (named[k]) throw input_error("--strategy: check '" + std::string(check) + "' is given two strategies");
+            named[k] = true;
+            out[k] = c;
+        }
+        pos = end + 1;
+    }
+    bool replan_seen = false;
+    replan_mode mode{};
+    for (const auto& c : out)
+        if (c.kind == strategy_kind::replan) {
+            if (replan_seen && c.mode != mode)
+                throw input_error("--strategy: all Replan checks must use the same mode (repl, repl-inc or repl-batch)");
+            replan_seen = true;
+            mode = c.mode;
+        }
+    return out;
+}
+
+} // namespace hybrid
