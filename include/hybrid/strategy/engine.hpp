@@ -192,7 +192,7 @@ private:
 
     /// Post-checks (Filter, Replan) on the candidate's history; returns whether
     /// it is feasible and collects the failing Replan inputs.
-    bool post_check(int n, std::vector<nogood>& failing) {
+    bool post_check(int n, std::vector<nogood>& failing, std::vector<refutation>& why) {
         if (!table_.has(strategy_kind::filter) && !table_.has(strategy_kind::replan)) return true;
         const bool any_replan = table_.has(strategy_kind::replan);
         bool feasible = true;
@@ -218,6 +218,7 @@ private:
                 }
                 if (cache_.feasible(c, values)) continue;
                 feasible = false;
+                if (opt_.on_refuted) why.push_back({c, t, values});
                 if (kind == strategy_kind::replan) failing.push_back({c, values});
                 if (!any_replan) return false;  // Filter needs one failure only
             }
@@ -239,7 +240,8 @@ private:
                 if (solve_once() == sat::result::unsat) break;
                 plan p = encoder_->extract([&](sat::var v) { return solver_->model_value(v) == sat::lbool::true_; }, n);
                 std::vector<nogood> failing;
-                if (post_check(n, failing)) {
+                std::vector<refutation> why;
+                if (post_check(n, failing, why)) {
                     ++stats_.plans;
                     if (stats_.time_first < 0) stats_.time_first = elapsed();
                     if (opt_.on_plan) opt_.on_plan(p);
@@ -251,6 +253,7 @@ private:
                 }
                 ++stats_.infeasible_all;
                 if (stats_.plans == 0) ++stats_.infeasible_first;
+                if (opt_.on_refuted) opt_.on_refuted(p, why);
                 std::size_t before = nogoods_.size();
                 for (auto& ng : failing)
                     if (known_.insert(ng).second) nogoods_.push_back(ng);

@@ -15,6 +15,13 @@ enum class mode : std::uint8_t {
     all,    ///< every feasible plan at the makespan, up to max_plans
 };
 
+/// Why a candidate was refuted: ground check `check` fails on `values` in state `state`.
+struct refutation {
+    std::int32_t check = 0;
+    int state = 0;
+    std::vector<int> values;
+};
+
 struct solve_options {
     hybrid::mode mode = mode::first;
     std::uint64_t max_plans = 10000;          ///< the cap of ALL (the paper's 10 000)
@@ -26,6 +33,8 @@ struct solve_options {
     bool keep_plans = true;                   ///< keep the plans in the result (not only their count)
     const std::atomic<bool>* interrupt = nullptr;       ///< set it to stop the run (partial statistics)
     std::function<void(const plan&)> on_plan = {};         ///< called on each feasible plan
+    /// Called on each infeasible candidate with the failures found (Filter stops at the first).
+    std::function<void(const plan&, const std::vector<refutation>&)> on_refuted = {};
 };
 
 struct solve_result {
