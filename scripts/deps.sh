@@ -11,6 +11,7 @@ packages=(
   minisat cadical                # reference solvers for the SAT tests and benchmarks
   gnuplot-nox                    # benchmark plots
   clang libclang-rt-14-dev       # second compiler; sanitizer and fuzzer runtimes
+  doxygen chromium               # API reference; browser test of the plan viewer
 )
 
 missing=()
