@@ -49,7 +49,7 @@ template <class A, class B> struct same_replan_modes : std::true_type {};
 template <class... P> constexpr bool replan_modes_agree() {
     bool seen = false, ok = true;
     replan_mode m{};
-    auto test = [&]<class Q>(Q*) {
+    [[maybe_unused]] auto test = [&]<class Q>(Q*) {
         if constexpr (Q::kind == strategy_kind::replan) {
             if (seen && Q::mode != m) ok = false;
             seen = true;

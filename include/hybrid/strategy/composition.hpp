@@ -40,7 +40,7 @@ template <class D, class... P> struct composition {
     }();
     static constexpr std::array<bool, num_checks> lookahead = [] {
         std::array<bool, num_checks> k{};
-        auto set = []<class Q>(std::array<bool, num_checks>& a, Q*) {
+        [[maybe_unused]] auto set = []<class Q>(std::array<bool, num_checks>& a, Q*) {
             if constexpr (Q::kind == strategy_kind::interleaved) a[index_of_v<typename Q::check, checks>] = Q::uses_lookahead;
         };
         (set(k, static_cast<P*>(nullptr)), ...);
@@ -57,7 +57,7 @@ template <class D, class... P> struct composition {
 
     static constexpr replan_mode mode = [] {
         replan_mode m = replan_mode::restart;
-        auto take = []<class Q>(replan_mode& out, Q*) {
+        [[maybe_unused]] auto take = []<class Q>(replan_mode& out, Q*) {
             if constexpr (Q::kind == strategy_kind::replan) out = Q::mode;
         };
         (take(m, static_cast<P*>(nullptr)), ...);
@@ -65,7 +65,7 @@ template <class D, class... P> struct composition {
     }();
     static constexpr bool modes_agree = [] {
         bool ok = true;
-        auto test = []<class Q>(bool& o, Q*) {
+        [[maybe_unused]] auto test = []<class Q>(bool& o, Q*) {
             if constexpr (Q::kind == strategy_kind::replan) o = o && Q::mode == mode;
         };
         (test(ok, static_cast<P*>(nullptr)), ...);
