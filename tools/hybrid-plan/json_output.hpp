@@ -1,0 +1,44 @@
+#pragma once
+// The statistics of a run as JSON, under the names of DESIGN.md ("Statistics").
+#include <nlohmann/json.hpp>
+
+#include <hybrid/stats.hpp>
+
+namespace hybrid_plan {
+
+/// Members in the order written, so that the output reads top-down.
+using json_object = nlohmann::ordered_json;
+
+/// Appends the statistics fields to `out`; `time_first` is null when no
+/// feasible plan was found.
+inline void write_statistics(json_object& out, const hybrid::statistics& s) {
+    out["time_first"] = s.time_first < 0 ? json_object() : json_object(s.time_first);
+    out["time_all"] = s.time_all;
+    out["ll_time"] = s.ll_time;
+    out["ll_count"] = s.ll_count;
+    out["infeasible_first"] = s.infeasible_first;
+    out["infeasible_all"] = s.infeasible_all;
+    out["plans"] = s.plans;
+    out["feasible_pct"] = s.feasible_pct;
+    out["peak_rss_mb"] = s.peak_rss_mb;
+    out["timed_out"] = s.timed_out;
+    json_object checks = json_object::object();
+    for (const auto& c : s.checks)
+        checks[c.name] = {{"strategy", c.strategy},
+                          {"count", c.count},
+                          {"cache_hits", c.cache_hits},
+                          {"time", c.seconds},
+                          {"nogoods", c.nogoods}};
+    out["checks"] = std::move(checks);
+    out["search"] = {{"solves", s.solves},
+                     {"restarts", s.restarts},
+                     {"decisions", s.decisions},
+                     {"conflicts", s.conflicts},
+                     {"propagations", s.propagations},
+                     {"variables", s.variables},
+                     {"clauses", s.clauses},
+                     {"encode_time", s.encode_seconds},
+                     {"precompute_time", s.precompute_seconds}};
+}
+
+} // namespace hybrid_plan

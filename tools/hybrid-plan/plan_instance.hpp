@@ -1,0 +1,72 @@
+#pragma once
+// The planning flow shared by the domains: the strategy spec picks one of the
+// domain's compile-time planners (hybrid::with_planner), which optionally
+// writes its CNF, then solves; the result is printed as one JSON object.
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <hybrid/dispatch.hpp>
+#include <hybrid/plan.hpp>
+
+#include "json_output.hpp"
+#include "request.hpp"
+
+namespace hybrid_plan {
+
+/// "leg=pre,bal=int": every check named, in the domain's order.
+inline std::string normalised_spec(const std::vector<std::string>& checks,
+                                   const std::vector<hybrid::strategy_choice>& choices) {
+    std::string out;
+    for (std::size_t k = 0; k < checks.size(); ++k)
+        out += (k ? "," : "") + checks[k] + "=" + hybrid::strategy_label(choices[k]);
+    return out;
+}
+
+/// Writes to PATH.tmp, then renames it to PATH, so that PATH is never half written.
+template <class Planner>
+void write_dimacs_file(const Planner& planner, const std::string& path, const hybrid::solve_options& options) {
+    const std::string temporary = path + ".tmp";
+    {
+        std::ofstream out(temporary, std::ios::binary);
+        if (out) planner.write_dimacs(out, options);
+        if (!out.flush()) throw hybrid::input_error("--dimacs: cannot write '" + temporary + "'");
+    }
+    if (std::rename(temporary.c_str(), path.c_str()) != 0)
+        throw hybrid::input_error("--dimacs: cannot rename '" + temporary + "' to '" + path + "'");
+}
+
+template <class D> int plan_instance(const typename D::instance& in, const request& r) {
+    const std::vector<std::string> checks = hybrid::check_names<D>();
+    const std::vector<hybrid::strategy_choice> choices = hybrid::parse_strategy_spec(r.strategy, checks);
+    return hybrid::with_planner<D>(choices, [&]<class P>(P*) {
+        const P planner(in);
+        if (r.dimacs_path) write_dimacs_file(planner, *r.dimacs_path, r.options);
+        hybrid::solve_result result = planner.solve(r.options);
+
+        // The statistics name each check's strategy as the spec does (int-la, repl-inc, ...).
+        for (auto& c : result.stats.checks)
+            for (std::size_t k = 0; k < checks.size(); ++k)
+                if (c.name == checks[k]) c.strategy = hybrid::strategy_label(choices[k]);
+
+        const bool incremental = r.options.incremental_max >= 0;
+        json_object out;
+        out["instance"] = in.name;
+        out["strategy"] = normalised_spec(checks, choices);
+        out["mode"] = r.options.mode == hybrid::mode::first ? "first" : "all";
+        // Incrementally, the horizon is the smallest makespan with a plan: none without one.
+        out["horizon"] = incremental && result.stats.plans == 0 ? json_object() : json_object(result.stats.horizon);
+        write_statistics(out, result.stats);
+        if (r.print_plans) {
+            json_object plans = json_object::array();
+            for (const auto& p : result.plans) plans.push_back(hybrid::canonical(planner.problem(), p));
+            out["plan_list"] = std::move(plans);
+        }
+        std::cout << out.dump(2) << '\n';
+        return result.stats.timed_out ? exit_timed_out : exit_completed;
+    });
+}
+
+} // namespace hybrid_plan
