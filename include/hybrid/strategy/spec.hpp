@@ -62,7 +62,12 @@ inline std::vector<strategy_choice> parse_strategy_spec(std::string_view spec, c
         if (eq == std::string_view::npos || eq == 0 || eq + 1 == part.size())
             throw input_error("--strategy: '" + std::string(part) + "' is not CHECK=STRATEGY");
         std::string_view check = part.substr(0, eq);
-        strategy_choice c = parse_strategy_name(part.substr(eq + 1));
+        strategy_choice c;
+        try {
+            c = parse_strategy_name(part.substr(eq + 1));
+        } catch (const input_error& e) {
+            throw input_error(std::string("--strategy: ") + e.what());
+        }
         if (check == "all") {
             for (std::size_t k = 0; k < out.size(); ++k)
                 if (!named[k]) out[k] = c;
