@@ -47,7 +47,8 @@ template <class Fluent> void move_along(auto& a, int d, std::initializer_list<hy
     const auto& in = a.instance();
     for (int c = 0; c < cell::count(in); ++c) {
         int to = step(in, c, d);
-        if (to < 0) a.require(!a.template is<Fluent>(c));  // never off the grid
+        if (to < 0 && also.size() == 0) a.require(!a.template is<Fluent>(c));  // never off the grid
+        else if (to < 0) a.require_when({*also.begin()}, !a.template is<Fluent>(c));  // only when it moves
         else if (also.size() == 0) a.set_when({a.template is<Fluent>(c)}, a.template is<Fluent>(to));
         else a.set_when({a.template is<Fluent>(c), *also.begin()}, a.template is<Fluent>(to));
     }
