@@ -9,8 +9,7 @@
 //
 // The domain is lowered once, at construction; each solve runs the search
 // loop of strategy/engine.hpp with the composition's strategy table, fixed at
-// compile time, on a solver that carries the Interleaved propagator only when
-// some check is interleaved.
+// compile time.
 #include <ostream>
 
 #include "encode/encoder.hpp"
@@ -43,13 +42,13 @@ public:
     }
 
     solve_result solve(const solve_options& opt = {}) const {
-        strategy::engine<D, composition::any_interleaved> e(in_, ground_, strategies(), opt);
+        strategy::engine<D> e(in_, ground_, strategies(), opt);
         return e.run(makespan(opt));
     }
 
     /// The CNF of the problem at the makespan: encoding, Pre's constraints, goal.
     void write_dimacs(std::ostream& out, const solve_options& opt = {}) const {
-        strategy::engine<D, composition::any_interleaved> e(in_, ground_, strategies(), opt);
+        strategy::engine<D> e(in_, ground_, strategies(), opt);
         auto buf = e.formula(makespan(opt));
         sat::write_dimacs(out, sat::cnf{buf.num_vars, std::move(buf.clauses)});
     }

@@ -72,6 +72,13 @@ public:
         return rows_[k - 1].back();
     }
 
+    /// The same literal, if it exists already (no clause to add).
+    std::optional<sat::lit> at_least_if_ready(std::size_t k) const {
+        if (k > x_.size()) return false_;
+        if (rows_.size() < k) return std::nullopt;
+        return rows_[k - 1].back();
+    }
+
 private:
     template <clause_sink S> void add_row(S& s) {
         std::size_t j = rows_.size() + 1;  // this row counts "at least j"

@@ -13,6 +13,7 @@
 // activation literal for the incremental horizon.
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -90,6 +91,18 @@ public:
         for (int t = 0; t < static_cast<int>(p.steps.size()); ++t) {
             for (auto a : p.steps[t]) c.push_back(sat::lit::negative(action_var(t, a)));
             c.push_back(counter(t).at_least(s, p.steps[t].size() + 1));
+        }
+        return c;
+    }
+
+    /// The blocking clause of p if it needs no new variable (its counters exist).
+    std::optional<std::vector<sat::lit>> blocking_clause_if_ready(const plan& p) {
+        std::vector<sat::lit> c;
+        for (int t = 0; t < static_cast<int>(p.steps.size()); ++t) {
+            auto l = counter(t).at_least_if_ready(p.steps[t].size() + 1);
+            if (!l) return std::nullopt;
+            for (auto a : p.steps[t]) c.push_back(sat::lit::negative(action_var(t, a)));
+            c.push_back(*l);
         }
         return c;
     }

@@ -1,9 +1,12 @@
 #pragma once
 // The search loop that every composition of policies runs. The strategy of
 // each check arrives as a table fixed at compile time by the planner
-// (planner.hpp); the solver type — with or without the Interleaved propagator —
-// is chosen at compile time too, so a composition without Interleaved checks
-// runs the plain CDCL search.
+// (planner.hpp). The solver carries the check propagator (interleaved.hpp):
+// it runs the Interleaved checks, and it hands every total assignment to this
+// loop, which post-checks and records it and blocks it with a clause inside the
+// same search (enumeration without restarts; the solver backjumps from the
+// blocking clause like from any conflict). Only Replan's restart and batch
+// modes leave the search, since starting afresh is what they mean.
 //
 //   Pre          precompute, support clauses in every state      (pre.hpp)
 //   Interleaved  propagator, nogoods during search                (interleaved.hpp)
@@ -41,10 +44,10 @@ struct strategy_table {
     }
 };
 
-template <class D, bool WithPropagator> class engine {
+template <class D> class engine {
     using clock = std::chrono::steady_clock;
     using propagator_type = check_propagator<D>;
-    using solver_type = sat::solver<std::conditional_t<WithPropagator, propagator_type, void>>;
+    using solver_type = sat::solver<propagator_type>;
 
 public:
     engine(const typename D::instance& in, const model::ground_problem& g, strategy_table table,
@@ -85,6 +88,8 @@ private:
         std::vector<int> values;
         auto operator<=>(const nogood&) const = default;
     };
+    /// What a total assignment led to, when the search stopped on it.
+    enum class outcome { none, done, block_between_solves, rebuild };
 
     double elapsed() const { return std::chrono::duration<double>(clock::now() - start_).count(); }
     void check_limits() const {
@@ -115,32 +120,32 @@ private:
                 for (auto l : pc) c.push_back(enc.state_lit(t, l));
                 s.add_clause(c);
             }
-        for (const auto& ng : nogoods_) add_nogood(s, enc, ng, t);
+        for (const auto& ng : nogoods_) s.add_clause(nogood_clause(enc, ng, t));
     }
 
-    template <class Sink> void add_nogood(Sink& s, const encode::encoder& enc, const nogood& ng, int t) {
+    std::vector<sat::lit> nogood_clause(const encode::encoder& enc, const nogood& ng, int t) const {
         const auto& gc = g_->checks[ng.check];
         std::vector<sat::lit> c;
         for (auto g : gc.guards) c.push_back(~enc.state_lit(t, g));
         for (std::size_t i = 0; i < gc.inputs.size(); ++i)
             c.push_back(~enc.state_lit(t, detail::input_literal(gc.inputs[i], ng.values[i], true)));
-        s.add_clause(c);
+        return c;
     }
 
     /// A fresh solver and encoding up to makespan n, with everything learnt so
     /// far that must survive: Pre clauses, nogoods, blocks of feasible plans.
     void build(int n) {
         auto t0 = clock::now();
-        if constexpr (WithPropagator) {
-            propagator_ = std::make_unique<propagator_type>(*g_, cache_, interleaved_mask(), table_.lookahead);
-            solver_ = std::make_unique<solver_type>(*propagator_);
-        } else {
-            solver_ = std::make_unique<solver_type>();
-        }
+        std::vector<char> interleaved;
+        for (auto k : table_.kinds) interleaved.push_back(k == strategy_kind::interleaved);
+        propagator_ = std::make_unique<propagator_type>(*g_, cache_, std::move(interleaved), table_.lookahead);
+        propagator_->on_total_assignment([this] { return consider_total_assignment(); });
+        solver_ = std::make_unique<solver_type>(*propagator_);
         encoder_ = std::make_unique<encode::encoder>(*g_);
         states_ = 0;
+        goal_added_ = false;
         grow(n);
-        for (const auto& p : found_) block(p, n);
+        for (const auto& p : found_) block(p);
         stats_.encode_seconds += std::chrono::duration<double>(clock::now() - t0).count();
     }
 
@@ -148,9 +153,10 @@ private:
         for (int t = states_; t <= n; ++t) {
             encoder_->extend_to(*solver_, t);
             add_state_constraints(*solver_, *encoder_, t);
-            if constexpr (WithPropagator) propagator_->add_state(*solver_, *encoder_, t);
+            propagator_->add_state(*solver_, *encoder_, t);
         }
         states_ = std::max(states_, n + 1);
+        horizon_ = n;
         if (incremental_)
             activation_ = encoder_->goal_activation(*solver_, n);
         else if (!goal_added_) {
@@ -159,17 +165,19 @@ private:
         }
     }
 
-    std::vector<char> interleaved_mask() const {
-        std::vector<char> m;
-        for (auto k : table_.kinds) m.push_back(k == strategy_kind::interleaved);
-        return m;
-    }
-
-    void block(const plan& p, int n) {
-        (void)n;
+    void block(const plan& p) {
         auto c = encoder_->blocking_clause(*solver_, p);
         if (incremental_) c.push_back(~activation_);
         solver_->add_clause(c);
+    }
+
+    /// Blocks p inside the running search; false when that needs new variables.
+    bool block_in_search(const plan& p) {
+        auto c = encoder_->blocking_clause_if_ready(p);
+        if (!c) return false;
+        if (incremental_) c->push_back(~activation_);
+        solver_->add_clause_during_search(*c, sat::clause_kind::permanent);
+        return true;
     }
 
     sat::result solve_once() {
@@ -181,6 +189,7 @@ private:
         std::vector<sat::lit> assumptions;
         if (incremental_) assumptions.push_back(activation_);
         auto before = solver_->stats();
+        outcome_ = outcome::none;
         auto r = solver_->solve(assumptions);
         const auto& after = solver_->stats();
         stats_.decisions += after.decisions - before.decisions;
@@ -190,15 +199,16 @@ private:
         return r;
     }
 
-    /// Post-checks (Filter, Replan) on the candidate's history; returns whether
-    /// it is feasible and collects the failing Replan inputs.
-    bool post_check(int n, std::vector<nogood>& failing, std::vector<refutation>& why) {
+    bool holds(sat::var v) const { return solver_->value(v) == sat::lbool::true_; }
+
+    /// Post-checks (Filter, Replan) on the current assignment's history; returns
+    /// whether it is feasible and collects the failing Replan inputs.
+    bool post_check(std::vector<nogood>& failing, std::vector<refutation>& why) {
         if (!table_.has(strategy_kind::filter) && !table_.has(strategy_kind::replan)) return true;
         const bool any_replan = table_.has(strategy_kind::replan);
         bool feasible = true;
         std::vector<int> values;
-        auto holds = [&](sat::var v) { return solver_->model_value(v) == sat::lbool::true_; };
-        for (int t = 0; t <= n; ++t) {
+        for (int t = 0; t <= horizon_; ++t) {
             for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
                 const auto& gc = g_->checks[c];
                 auto kind = table_.kinds[gc.kind];
@@ -226,7 +236,66 @@ private:
         return feasible;
     }
 
+    /// The propagator's question on a total assignment that passed the
+    /// interleaved checks: true stops the search there (outcome_ says why),
+    /// false goes on after the clause added here.
+    bool consider_total_assignment() {
+        if (opt_.timeout > 0 && elapsed() >= opt_.timeout) throw_later_ = true;
+        plan p = encoder_->extract([&](sat::var v) { return holds(v); }, horizon_);
+        std::vector<nogood> failing;
+        std::vector<refutation> why;
+        if (post_check(failing, why)) {
+            ++stats_.plans;
+            if (stats_.time_first < 0) stats_.time_first = elapsed();
+            if (opt_.on_plan) opt_.on_plan(p);
+            if (opt_.mode == mode::first || stats_.plans >= opt_.max_plans || throw_later_) {
+                if (opt_.keep_plans) plans_->push_back(std::move(p));
+                outcome_ = outcome::done;
+                return true;
+            }
+            if (restarts_with_replan()) found_.push_back(p);
+            bool in_search = block_in_search(p);
+            pending_ = std::move(p);
+            if (opt_.keep_plans) plans_->push_back(pending_);
+            if (in_search) return false;
+            outcome_ = outcome::block_between_solves;
+            return true;
+        }
+        ++stats_.infeasible_all;
+        if (stats_.plans == 0) ++stats_.infeasible_first;
+        if (opt_.on_refuted) opt_.on_refuted(p, why);
+        std::size_t before = nogoods_.size();
+        for (auto& ng : failing)
+            if (known_.insert(ng).second) nogoods_.push_back(ng);
+        if (!failing.empty()) stats_.checks[g_->checks[failing.front().check].kind].nogoods += nogoods_.size() - before;
+        if (throw_later_) {
+            outcome_ = outcome::done;
+            return true;
+        }
+        if (failing.empty() || table_.mode == replan_mode::incremental) {
+            // Filter: block the candidate; Replan incremental: forbid the inputs in every state.
+            if (failing.empty() ? block_in_search(p) : true) {
+                for (std::size_t k = before; k < nogoods_.size(); ++k)
+                    for (int t = 0; t < states_; ++t)
+                        solver_->add_clause_during_search(nogood_clause(*encoder_, nogoods_[k], t),
+                                                          sat::clause_kind::permanent);
+                return false;
+            }
+            pending_ = std::move(p);
+            outcome_ = outcome::block_between_solves;
+            return true;
+        }
+        pending_ = std::move(p);
+        outcome_ = outcome::rebuild;
+        return true;
+    }
+
+    bool restarts_with_replan() const {
+        return table_.has(strategy_kind::replan) && table_.mode != replan_mode::incremental;
+    }
+
     void search(int makespan, solve_result& out) {
+        plans_ = &out.plans;
         incremental_ = opt_.incremental_max >= 0;
         prepare_pre();
         int first_n = incremental_ ? 0 : makespan;
@@ -237,53 +306,27 @@ private:
             stats_.horizon = n;
             int refuted_in_batch = 0;
             while (true) {
-                if (solve_once() == sat::result::unsat) break;
-                plan p = encoder_->extract([&](sat::var v) { return solver_->model_value(v) == sat::lbool::true_; }, n);
-                std::vector<nogood> failing;
-                std::vector<refutation> why;
-                if (post_check(n, failing, why)) {
-                    ++stats_.plans;
-                    if (stats_.time_first < 0) stats_.time_first = elapsed();
-                    if (opt_.on_plan) opt_.on_plan(p);
-                    if (opt_.keep_plans) out.plans.push_back(p);
-                    if (opt_.mode == mode::first || stats_.plans >= opt_.max_plans) return;
-                    if (table_.mode != replan_mode::incremental && table_.has(strategy_kind::replan)) found_.push_back(p);
-                    block(p, n);
+                if (solve_once() == sat::result::unsat) {
+                    if (refuted_in_batch == 0) break;
+                    // Unsat may come from the batch's temporary blocks: start again without them.
+                    refuted_in_batch = 0;
+                    ++stats_.restarts;
+                    build(n);
                     continue;
                 }
-                ++stats_.infeasible_all;
-                if (stats_.plans == 0) ++stats_.infeasible_first;
-                if (opt_.on_refuted) opt_.on_refuted(p, why);
-                std::size_t before = nogoods_.size();
-                for (auto& ng : failing)
-                    if (known_.insert(ng).second) nogoods_.push_back(ng);
-                if (failing.empty()) {  // refuted by Filter only
-                    block(p, n);
-                    continue;
-                }
-                stats_.checks[g_->checks[failing.front().check].kind].nogoods += nogoods_.size() - before;
-                if (table_.mode == replan_mode::incremental) {
-                    for (std::size_t k = before; k < nogoods_.size(); ++k)
-                        for (int t = 0; t < states_; ++t) add_nogood(*solver_, *encoder_, nogoods_[k], t);
+                if (throw_later_) throw limit_reached{};
+                if (outcome_ == outcome::done) return;
+                if (outcome_ == outcome::block_between_solves) {
+                    block(pending_);
                 } else if (table_.mode == replan_mode::batch && ++refuted_in_batch < opt_.batch) {
-                    block(p, n);  // collect more refutations before restarting
+                    block(pending_);  // collect more refutations before restarting
                 } else {
                     refuted_in_batch = 0;
                     ++stats_.restarts;
-                    goal_added_ = false;
                     build(n);
                 }
             }
             if (stats_.plans > 0) return;  // the smallest makespan (incremental) is done
-            if (table_.mode == replan_mode::batch && refuted_in_batch > 0) {
-                // Unsat may be due to the batch's temporary blocks: restart without them.
-                refuted_in_batch = 0;
-                ++stats_.restarts;
-                goal_added_ = false;
-                build(n);
-                --n;
-                continue;
-            }
         }
     }
 
@@ -296,14 +339,10 @@ private:
             stats_.variables = static_cast<std::uint64_t>(solver_->num_vars());
             stats_.clauses = solver_->num_clauses();
         }
-        for (auto& c : stats_.checks)
-            if (c.strategy == std::string("int")) c.nogoods = propagator_nogoods();
+        if (propagator_)
+            for (std::size_t k = 0; k < stats_.checks.size(); ++k)
+                if (table_.kinds[k] == strategy_kind::interleaved) stats_.checks[k].nogoods += propagator_->nogoods(k);
         out.stats = std::move(stats_);
-    }
-
-    std::uint64_t propagator_nogoods() const {
-        if constexpr (WithPropagator) return propagator_ ? propagator_->nogoods() : 0;
-        return 0;
     }
 
     const typename D::instance* in_;
@@ -313,14 +352,17 @@ private:
     clock::time_point start_;
     statistics stats_;
     check_cache<D> cache_;
-    bool pre_ready_ = false, incremental_ = false, goal_added_ = false;
+    bool pre_ready_ = false, incremental_ = false, goal_added_ = false, throw_later_ = false;
     std::vector<std::vector<std::vector<model::literal>>> pre_clauses_;
     std::unique_ptr<propagator_type> propagator_;
     std::unique_ptr<solver_type> solver_;
     std::unique_ptr<encode::encoder> encoder_;
-    int states_ = 0;
+    int states_ = 0, horizon_ = 0;
     sat::lit activation_ = sat::no_lit;
+    std::vector<plan>* plans_ = nullptr;
     std::vector<plan> found_;
+    plan pending_;
+    outcome outcome_ = outcome::none;
     std::vector<nogood> nogoods_;
     std::set<nogood> known_;
 };

@@ -5,8 +5,11 @@
 // its guards hold) the check is evaluated — cached — and a failure becomes the
 // nogood over exactly those input literals, a conflict the search backjumps
 // from. With look-ahead, a slot with one input left rules out the failing
-// values of that input by propagation. Total assignments are vetted too.
+// values of that input by propagation. Total assignments are vetted too, and
+// then handed to the planner (on_total_assignment), which enumerates plans
+// inside one search instead of restarting it after each one.
 #include <cstdint>
+#include <functional>
 #include <span>
 #include <vector>
 
@@ -83,10 +86,16 @@ public:
     template <class Solver> bool check_model(Solver& s) {
         for (std::int32_t id = 0; id < static_cast<std::int32_t>(slots_.size()); ++id)
             if (examine(s, id)) return false;
-        return true;
+        return on_total_ ? on_total_() : true;
     }
 
-    std::uint64_t nogoods() const { return nogoods_; }
+    /// Asked about every total assignment that passes the interleaved checks:
+    /// true accepts it as the solve's model, false means a falsified clause was
+    /// added (the search goes on). Lets the planner enumerate inside one search.
+    void on_total_assignment(std::function<bool()> f) { on_total_ = std::move(f); }
+
+    /// Nogoods added for check kind k.
+    std::uint64_t nogoods(std::size_t k) const { return k < nogoods_.size() ? nogoods_[k] : 0; }
 
 private:
     struct slot {
@@ -155,7 +164,7 @@ private:
             for (auto g : gc.guards) clause_.push_back(~encoder_->state_lit(sl.state, g));
             for (int i = 0; i < m; ++i) clause_.push_back(~input_lit(sl, i, vals[i]));
             s.add_clause_during_search(clause_);
-            ++nogoods_;
+            ++nogoods_[gc.kind];
             return true;
         }
         if (sl.assigned != m - 1 || !lookahead_[gc.kind]) return false;
@@ -174,7 +183,7 @@ private:
                 if (i != missing) clause_.push_back(~input_lit(sl, i, vals[i]));
             clause_.push_back(~option);
             s.add_clause_during_search(clause_);
-            ++nogoods_;
+            ++nogoods_[gc.kind];
             if (s.value(option) == sat::lbool::true_) return true;
         }
         return false;
@@ -190,7 +199,8 @@ private:
     std::vector<trail_entry> trail_;
     std::vector<std::int32_t> queue_;
     std::vector<sat::lit> clause_;
-    std::uint64_t nogoods_ = 0;
+    std::vector<std::uint64_t> nogoods_ = std::vector<std::uint64_t>(interleaved_.size(), 0);
+    std::function<bool()> on_total_;
 };
 
 } // namespace hybrid::strategy

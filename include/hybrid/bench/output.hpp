@@ -1,0 +1,54 @@
+#pragma once
+// The files of a benchmark directory: runs.jsonl, runs.csv, tables.md and the
+// plots. Each text file is written to a temporary name and renamed, so that a
+// reader never sees half a file; runs.jsonl is read back for `merge`.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+
+#include "plots.hpp"
+#include "record.hpp"
+#include "tables.hpp"
+
+namespace hybrid::bench {
+
+inline void write_atomically(const std::string& path, const std::string& text) {
+    const std::string tmp = path + ".tmp";
+    {
+        std::ofstream f(tmp, std::ios::binary);
+        f << text;
+        f.flush();
+        if (!f) throw usage_error("cannot write " + tmp);
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw usage_error("cannot rename " + tmp + " to " + path);
+}
+
+/// Writes all outputs into dir (created if needed). Returns false if the plots could not be drawn.
+inline bool write_outputs(const std::vector<run_record>& records, const std::string& dir) {
+    std::filesystem::create_directories(dir);
+    std::string jsonl, csv = csv_header();
+    for (const auto& r : records) {
+        jsonl += to_json(r) + "\n";
+        csv += csv_row(r);
+    }
+    write_atomically(dir + "/runs.jsonl", jsonl);
+    write_atomically(dir + "/runs.csv", csv);
+    write_atomically(dir + "/tables.md", markdown_tables(records));
+    return records.empty() || write_plots(records, dir);
+}
+
+/// The records of dir/runs.jsonl; errors name the file and line.
+inline std::vector<run_record> read_runs(const std::string& dir) {
+    const std::string path = dir + "/runs.jsonl";
+    std::ifstream f(path);
+    if (!f) throw input_error(path + ": cannot open");
+    std::vector<run_record> out;
+    std::string line;
+    for (int n = 1; std::getline(f, line); ++n)
+        if (!line.empty()) out.push_back(record_from_json(line, path + ":" + std::to_string(n)));
+    return out;
+}
+
+} // namespace hybrid::bench

@@ -1,0 +1,174 @@
+#pragma once
+// One benchmark run and its statistics, as a JSON line (runs.jsonl) and a CSV
+// row (runs.csv). The statistics fields keep the names of DESIGN.md.
+#include <string>
+#include <vector>
+
+#include "../stats.hpp"
+#include "../strategy/options.hpp"
+#include "json.hpp"
+
+namespace hybrid::bench {
+
+/// How a run ended.
+enum class run_status { ok, timeout, memory_out, error };
+
+inline const char* status_name(run_status s) {
+    static const char* names[] = {"ok", "timeout", "memory_out", "error"};
+    return names[static_cast<int>(s)];
+}
+
+inline const char* mode_name(mode m) { return m == mode::first ? "first" : "all"; }
+
+struct run_record {
+    std::size_t run = 0;          ///< position in the whole sweep (before sharding)
+    std::string instance, domain;
+    std::string config;           ///< the label, e.g. "PRE+INT"
+    std::string strategy;         ///< the SPEC, e.g. "leg=pre,bal=int"
+    hybrid::mode mode = mode::first;
+    double timeout = 0;           ///< the run's time limit (s), 0 = none
+    std::uint64_t max_plans = 0;
+    run_status status = run_status::ok;
+    std::string error;            ///< why, when status is error
+    statistics stats;
+    /// Stopped by the time or the memory limit (what the tables count in brackets).
+    bool stopped() const { return status == run_status::timeout || status == run_status::memory_out; }
+};
+
+/// The statistics as one JSON object (what a child sends to the parent).
+inline std::string to_json(const statistics& s) {
+    std::string checks = "[";
+    for (const auto& c : s.checks)
+        checks += (checks.size() > 1 ? "," : "") + json_object()
+                                                       .add("name", c.name)
+                                                       .add("strategy", c.strategy)
+                                                       .add("count", c.count)
+                                                       .add("cache_hits", c.cache_hits)
+                                                       .add("seconds", c.seconds)
+                                                       .add("nogoods", c.nogoods)
+                                                       .str();
+    checks += "]";
+    return json_object()
+        .add("time_first", s.time_first)
+        .add("time_all", s.time_all)
+        .add("ll_time", s.ll_time)
+        .add("ll_count", s.ll_count)
+        .raw("checks", checks)
+        .add("infeasible_first", s.infeasible_first)
+        .add("infeasible_all", s.infeasible_all)
+        .add("plans", s.plans)
+        .add("feasible_pct", s.feasible_pct)
+        .add("peak_rss_mb", s.peak_rss_mb)
+        .add("timed_out", s.timed_out)
+        .add("horizon", s.horizon)
+        .add("encode_seconds", s.encode_seconds)
+        .add("precompute_seconds", s.precompute_seconds)
+        .add("solves", s.solves)
+        .add("restarts", s.restarts)
+        .add("decisions", s.decisions)
+        .add("conflicts", s.conflicts)
+        .add("propagations", s.propagations)
+        .add("variables", s.variables)
+        .add("clauses", s.clauses)
+        .str();
+}
+
+inline statistics statistics_from_json(const json_tree& t, const std::string& where) {
+    statistics s;
+    s.time_first = json_field<double>(t, "time_first", where);
+    s.time_all = json_field<double>(t, "time_all", where);
+    s.ll_time = json_field<double>(t, "ll_time", where);
+    s.ll_count = json_field<std::uint64_t>(t, "ll_count", where);
+    if (auto checks = t.get_child_optional("checks"))
+        for (const auto& [key, c] : *checks)
+            s.checks.push_back({json_field<std::string>(c, "name", where), json_field<std::string>(c, "strategy", where),
+                                json_field<std::uint64_t>(c, "count", where), json_field<std::uint64_t>(c, "cache_hits", where),
+                                json_field<double>(c, "seconds", where), json_field<std::uint64_t>(c, "nogoods", where)});
+    s.infeasible_first = json_field<std::uint64_t>(t, "infeasible_first", where);
+    s.infeasible_all = json_field<std::uint64_t>(t, "infeasible_all", where);
+    s.plans = json_field<std::uint64_t>(t, "plans", where);
+    s.feasible_pct = json_field<double>(t, "feasible_pct", where);
+    s.peak_rss_mb = json_field<double>(t, "peak_rss_mb", where);
+    s.timed_out = json_field<bool>(t, "timed_out", where);
+    s.horizon = json_field<int>(t, "horizon", where);
+    s.encode_seconds = json_field<double>(t, "encode_seconds", where);
+    s.precompute_seconds = json_field<double>(t, "precompute_seconds", where);
+    s.solves = json_field<std::uint64_t>(t, "solves", where);
+    s.restarts = json_field<std::uint64_t>(t, "restarts", where);
+    s.decisions = json_field<std::uint64_t>(t, "decisions", where);
+    s.conflicts = json_field<std::uint64_t>(t, "conflicts", where);
+    s.propagations = json_field<std::uint64_t>(t, "propagations", where);
+    s.variables = json_field<std::uint64_t>(t, "variables", where);
+    s.clauses = json_field<std::uint64_t>(t, "clauses", where);
+    return s;
+}
+
+/// One line of runs.jsonl: the run's identity, then the statistics fields.
+inline std::string to_json(const run_record& r) {
+    std::string stats = to_json(r.stats);
+    json_object head;
+    head.add("run", r.run)
+        .add("instance", r.instance)
+        .add("domain", r.domain)
+        .add("config", r.config)
+        .add("strategy", r.strategy)
+        .add("mode", mode_name(r.mode))
+        .add("timeout", r.timeout)
+        .add("max_plans", r.max_plans)
+        .add("status", status_name(r.status));
+    if (r.status == run_status::error) head.add("error", r.error);
+    std::string line = head.str();
+    line.pop_back();  // splice the statistics fields into the same object
+    return line + "," + stats.substr(1);
+}
+
+inline run_record record_from_json(const std::string& line, const std::string& where) {
+    const json_tree t = parse_json(line, where);
+    run_record r;
+    r.run = json_field<std::size_t>(t, "run", where);
+    r.instance = json_field<std::string>(t, "instance", where);
+    r.domain = json_field<std::string>(t, "domain", where);
+    r.config = json_field<std::string>(t, "config", where);
+    r.strategy = json_field<std::string>(t, "strategy", where);
+    const auto m = json_field<std::string>(t, "mode", where);
+    if (m != "first" && m != "all") throw input_error(where + ": field 'mode' must be first or all, not '" + m + "'");
+    r.mode = m == "first" ? mode::first : mode::all;
+    r.timeout = json_field<double>(t, "timeout", where);
+    r.max_plans = json_field<std::uint64_t>(t, "max_plans", where);
+    const auto s = json_field<std::string>(t, "status", where);
+    int k = 0;
+    while (k < 4 && s != status_name(static_cast<run_status>(k))) ++k;
+    if (k == 4) throw input_error(where + ": field 'status' is not ok, timeout, memory_out or error: '" + s + "'");
+    r.status = static_cast<run_status>(k);
+    if (r.status == run_status::error) r.error = json_field<std::string>(t, "error", where);
+    r.stats = statistics_from_json(t, where);
+    return r;
+}
+
+inline std::string csv_header() {
+    return "run,instance,domain,config,strategy,mode,status,timeout,max_plans,time_first,time_all,ll_time,ll_count,"
+           "infeasible_first,infeasible_all,plans,feasible_pct,peak_rss_mb,timed_out,horizon\n";
+}
+
+inline std::string csv_row(const run_record& r) {
+    auto field = [](const std::string& s) {  // RFC 4180: quote a field with a comma or a quote, double its quotes
+        if (s.find_first_of(",\"") == std::string::npos) return s;
+        std::string out = "\"";
+        for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
+        return out + "\"";
+    };
+    auto num = [](double x) {
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.6g", x);
+        return std::string(buf);
+    };
+    const auto& s = r.stats;
+    return std::to_string(r.run) + "," + field(r.instance) + "," + field(r.domain) + "," + field(r.config) + "," +
+           field(r.strategy) + "," + mode_name(r.mode) + "," + status_name(r.status) + "," + num(r.timeout) + "," +
+           std::to_string(r.max_plans) + "," + num(s.time_first) + "," + num(s.time_all) + "," + num(s.ll_time) + "," +
+           std::to_string(s.ll_count) + "," + std::to_string(s.infeasible_first) + "," + std::to_string(s.infeasible_all) +
+           "," + std::to_string(s.plans) + "," + num(s.feasible_pct) + "," + num(s.peak_rss_mb) + "," +
+           (s.timed_out ? "true" : "false") + "," + std::to_string(s.horizon) + "\n";
+}
+
+} // namespace hybrid::bench

@@ -1,0 +1,85 @@
+#pragma once
+// The paper's Table I (efficiency) and Table II (solution quality) in
+// Markdown: one row per configuration, values averaged over the domain's
+// instances. A run stopped by its time or memory limit enters the average
+// with what it reached (a lower bound) and is counted in brackets.
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "group.hpp"
+
+namespace hybrid::bench {
+
+namespace detail {
+
+inline std::string number(double x) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, x >= 100 ? "%.0f" : x >= 10 ? "%.1f" : x >= 1 ? "%.2f" : "%.3f", x);
+    return buf;
+}
+
+/// The mean of value(run) over the runs of (config, mode), and how many were stopped.
+template <class Value> std::string mean_cell(const domain_runs& d, const std::string& config, mode m, Value value) {
+    double sum = 0;
+    int n = 0, stopped = 0;
+    for (const auto* r : d.runs)
+        if (r->config == config && r->mode == m && r->status != run_status::error) {
+            sum += value(*r);
+            ++n;
+            stopped += r->stopped();
+        }
+    if (n == 0) return "–";
+    return number(sum / n) + (stopped ? " [" + std::to_string(stopped) + "]" : "");
+}
+
+template <class Value> std::string first_all_cell(const domain_runs& d, const std::string& config, Value value) {
+    return mean_cell(d, config, mode::first, value) + " / " + mean_cell(d, config, mode::all, value);
+}
+
+inline std::string limits_line(const domain_runs& d) {
+    const auto* r = d.runs.front();
+    std::string errors;
+    int n = 0;
+    for (const auto* x : d.runs) n += x->status == run_status::error;
+    if (n) errors = "; " + std::to_string(n) + " runs failed and are left out (see runs.jsonl)";
+    return std::to_string(d.instances.size()) + " instances, time limit " + (r->timeout > 0 ? number(r->timeout) + " s" : "none") +
+           " per run, ALL capped at " + std::to_string(r->max_plans) + " plans" + errors + ".";
+}
+
+} // namespace detail
+
+inline std::string markdown_tables(const std::vector<run_record>& records) {
+    using detail::first_all_cell;
+    std::string md;
+    for (const auto& d : group_by_domain(records)) {
+        md += "## " + d.domain + "\n\n" + detail::limits_line(d) +
+              " Cells are FIRST / ALL, averaged over the instances; [k]: k runs stopped by the time or "
+              "memory limit (their values are what was reached by then).\n\n";
+        md += "### Table I — efficiency (" + d.domain + ")\n\n";
+        md += "| configuration | time (s) | low-level time (s) | low-level checks | peak memory (MB) |\n";
+        md += "|---|---:|---:|---:|---:|\n";
+        for (const auto& c : d.configs)
+            md += "| " + c + " | " + first_all_cell(d, c, [](const run_record& r) {
+                      return r.mode == mode::first && r.stats.time_first >= 0 ? r.stats.time_first : r.stats.time_all;
+                  }) + " | " + first_all_cell(d, c, [](const run_record& r) { return r.stats.ll_time; }) + " | " +
+                  first_all_cell(d, c, [](const run_record& r) { return static_cast<double>(r.stats.ll_count); }) + " | " +
+                  first_all_cell(d, c, [](const run_record& r) { return r.stats.peak_rss_mb; }) + " |\n";
+        md += "\n### Table II — solution quality (" + d.domain + ")\n\n";
+        md += "| configuration | infeasible candidates FIRST / ALL | plans (ALL) | feasible % (ALL) |\n";
+        md += "|---|---:|---:|---:|\n";
+        for (const auto& c : d.configs)
+            md += "| " + c + " | " + detail::mean_cell(d, c, mode::first, [](const run_record& r) {
+                      return static_cast<double>(r.stats.infeasible_first);
+                  }) + " / " + detail::mean_cell(d, c, mode::all, [](const run_record& r) {
+                      return static_cast<double>(r.stats.infeasible_all);
+                  }) + " | " + detail::mean_cell(d, c, mode::all, [](const run_record& r) {
+                      return static_cast<double>(r.stats.plans);
+                  }) + " | " + detail::mean_cell(d, c, mode::all, [](const run_record& r) { return r.stats.feasible_pct; }) +
+                  " |\n";
+        md += "\n";
+    }
+    return md;
+}
+
+} // namespace hybrid::bench
