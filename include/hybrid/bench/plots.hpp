@@ -91,6 +91,7 @@ inline std::string domain_plots(const domain_runs& d, const std::string& dir, st
     std::string gp;
     gp += both("time-all", "set datafile missing '-'\nset title " + gnuplot_quote(d.domain + ": time to the end of ALL") +
                                "\nset logscale y\nset ylabel 'seconds (log)'\nset xlabel 'instance'\nset key outside right\n"
+                               "set offsets 0.3, 0.3, 0, 0\n"
                                "set grid ytics\nplot for [k=2:" + std::to_string(d.configs.size() + 1) + "] " +
                                gnuplot_quote(base + "-time-all.dat") +
                                " using 0:k:xtic(1) with linespoints title columnheader(k)\n");

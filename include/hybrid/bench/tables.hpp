@@ -13,9 +13,15 @@ namespace hybrid::bench {
 
 namespace detail {
 
+/// Whole numbers as such, others with three significant digits.
 inline std::string number(double x) {
     char buf[32];
-    std::snprintf(buf, sizeof buf, x >= 100 ? "%.0f" : x >= 10 ? "%.1f" : x >= 1 ? "%.2f" : "%.3f", x);
+    if (x == static_cast<double>(static_cast<long long>(x)) && x < 1e15)
+        std::snprintf(buf, sizeof buf, "%lld", static_cast<long long>(x));
+    else if (x >= 1000)
+        std::snprintf(buf, sizeof buf, "%.0f", x);
+    else
+        std::snprintf(buf, sizeof buf, "%.3g", x);
     return buf;
 }
 

@@ -1,0 +1,42 @@
+// The manipulation configurations of the benchmark: the paper's four (one
+// strategy on both checks) and three beyond the paper.
+#include <boost/hana/tuple.hpp>
+#include <boost/hana/type.hpp>
+
+#include <hybrid/bench/configuration.hpp>
+#include <hybrid/plan.hpp>
+
+#include "hybrid-bench/sweep_request.hpp"
+#include "manipulation/domain.hpp"
+#include "manipulation/load.hpp"
+
+namespace hybrid_bench {
+
+namespace {
+
+using namespace hybrid;
+using manipulation::payload_check;
+using manipulation::robots_check;
+template <class... P> using manipulation_planner = planner<manipulation::domain, P...>;
+
+const auto& configurations() {
+    static const auto all = bench::configurations<manipulation::domain>(boost::hana::tuple_t<
+        manipulation_planner<Filter<robots_check>, Filter<payload_check>>,
+        manipulation_planner<Replan<robots_check>, Replan<payload_check>>,
+        manipulation_planner<Pre<robots_check>, Pre<payload_check>>,
+        manipulation_planner<Interleaved<robots_check>, Interleaved<payload_check>>,
+        manipulation_planner<Replan<robots_check, replan_mode::incremental>, Replan<payload_check, replan_mode::incremental>>,
+        manipulation_planner<Replan<robots_check, replan_mode::batch>, Replan<payload_check, replan_mode::batch>>,
+        manipulation_planner<Interleaved<robots_check, lookahead::on>, Interleaved<payload_check, lookahead::on>>>);
+    return all;
+}
+
+} // namespace
+
+std::vector<std::string> manipulation_configs() { return labels(configurations()); }
+
+std::vector<bench::run_record> sweep_manipulation(const sweep_request& request) {
+    return sweep_domain("manipulation", configurations(), manipulation::load_instance, request);
+}
+
+} // namespace hybrid_bench
