@@ -36,19 +36,19 @@ public:
     static strategy::strategy_table strategies() {
         strategy::strategy_table t;
         t.kinds.assign(composition::kinds.begin(), composition::kinds.end());
-        t.lookahead.assign(composition::lookahead.begin(), composition::lookahead.end());
+        t.lookahead.assign(composition::lookaheads.begin(), composition::lookaheads.end());
         t.mode = composition::mode;
         return t;
     }
 
     solve_result solve(const solve_options& opt = {}) const {
-        strategy::engine<D> e(in_, ground_, strategies(), opt);
+        strategy::engine<D, composition> e(in_, ground_, composition{}, opt);
         return e.run(makespan(opt));
     }
 
     /// The CNF of the problem at the makespan: encoding, Pre's constraints, goal.
     void write_dimacs(std::ostream& out, const solve_options& opt = {}) const {
-        strategy::engine<D> e(in_, ground_, strategies(), opt);
+        strategy::engine<D, composition> e(in_, ground_, composition{}, opt);
         auto buf = e.formula(makespan(opt));
         sat::write_dimacs(out, sat::cnf{buf.num_vars, std::move(buf.clauses)});
     }

@@ -38,7 +38,7 @@ template <class D, class... P> struct composition {
         ((k[index_of_v<typename P::check, checks>] = P::kind), ...);
         return k;
     }();
-    static constexpr std::array<bool, num_checks> lookahead = [] {
+    static constexpr std::array<bool, num_checks> lookaheads = [] {
         std::array<bool, num_checks> k{};
         [[maybe_unused]] auto set = []<class Q>(std::array<bool, num_checks>& a, Q*) {
             if constexpr (Q::kind == strategy_kind::interleaved) a[index_of_v<typename Q::check, checks>] = Q::uses_lookahead;
@@ -72,6 +72,12 @@ template <class D, class... P> struct composition {
         return ok;
     }();
     static_assert(modes_agree, "hybrid::planner: all Replan policies of one planner must use the same replan_mode");
+
+    // The engine's questions (strategy/engine.hpp), answered by constants.
+    static constexpr strategy_kind kind(std::size_t k) { return kinds[k]; }
+    static constexpr bool lookahead(std::size_t k) { return lookaheads[k]; }
+    static constexpr replan_mode replan() { return mode; }
+    static constexpr bool has(strategy_kind s) { return any(s); }
 };
 
 } // namespace hybrid::strategy

@@ -32,7 +32,8 @@
 
 namespace hybrid::strategy {
 
-/// The strategy of each check kind, as the planner composed it.
+/// The strategy of each check kind as data: what a planner's composition
+/// describes (planner::strategies()), and what tools print.
 struct strategy_table {
     std::vector<strategy_kind> kinds;
     std::vector<char> lookahead;
@@ -44,17 +45,35 @@ struct strategy_table {
     }
 };
 
-template <class D> class engine {
+/// Strategies chosen at run time through a virtual interface — the baseline
+/// that shows what compile-time composition saves (bench/dispatch/). A planner
+/// uses its composition (composition.hpp) instead, whose answers are constants.
+class dynamic_strategies {
+public:
+    explicit dynamic_strategies(strategy_table t) : t_(std::move(t)) {}
+    virtual ~dynamic_strategies() = default;
+    virtual strategy_kind kind(std::size_t k) const { return t_.kinds[k]; }
+    virtual bool lookahead(std::size_t k) const { return t_.lookahead[k]; }
+    virtual replan_mode replan() const { return t_.mode; }
+    virtual bool has(strategy_kind s) const { return t_.has(s); }
+
+private:
+    strategy_table t_;
+};
+
+/// The search loop for one composition `Strategies`: kind(k), lookahead(k),
+/// replan() and has(s) — constants for a compile-time composition.
+template <class D, class Strategies> class engine {
     using clock = std::chrono::steady_clock;
     using propagator_type = check_propagator<D>;
     using solver_type = sat::solver<propagator_type>;
 
 public:
-    engine(const typename D::instance& in, const model::ground_problem& g, strategy_table table,
+    engine(const typename D::instance& in, const model::ground_problem& g, Strategies strategies,
            const solve_options& opt)
-        : in_(&in), g_(&g), table_(std::move(table)), opt_(opt), start_(clock::now()), cache_(in, g, stats_) {
+        : in_(&in), g_(&g), strat_(std::move(strategies)), opt_(opt), start_(clock::now()), cache_(in, g, stats_) {
         for (std::size_t k = 0; k < g.check_names.size(); ++k)
-            stats_.checks.push_back({g.check_names[k], strategy_name(static_cast<int>(table_.kinds[k])), 0, 0, 0, 0});
+            stats_.checks.push_back({g.check_names[k], strategy_name(static_cast<int>(strat_.kind(k))), 0, 0, 0, 0});
     }
 
     solve_result run(int makespan) {
@@ -103,7 +122,7 @@ private:
         auto t0 = clock::now();
         pre_clauses_.resize(g_->checks.size());
         for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
-            if (table_.kinds[g_->checks[c].kind] != strategy_kind::pre) continue;
+            if (strat_.kind(g_->checks[c].kind) != strategy_kind::pre) continue;
             check_limits();
             auto table = precompute_table<D>(*in_, *g_, cache_, c, opt_.pre_limit);
             pre_clauses_[c] = support_clauses(g_->checks[c], table);
@@ -136,9 +155,12 @@ private:
     /// far that must survive: Pre clauses, nogoods, blocks of feasible plans.
     void build(int n) {
         auto t0 = clock::now();
-        std::vector<char> interleaved;
-        for (auto k : table_.kinds) interleaved.push_back(k == strategy_kind::interleaved);
-        propagator_ = std::make_unique<propagator_type>(*g_, cache_, std::move(interleaved), table_.lookahead);
+        std::vector<char> interleaved, lookahead;
+        for (std::size_t k = 0; k < g_->check_names.size(); ++k) {
+            interleaved.push_back(strat_.kind(k) == strategy_kind::interleaved);
+            lookahead.push_back(strat_.lookahead(k));
+        }
+        propagator_ = std::make_unique<propagator_type>(*g_, cache_, std::move(interleaved), std::move(lookahead));
         propagator_->on_total_assignment([this] { return consider_total_assignment(); });
         solver_ = std::make_unique<solver_type>(*propagator_);
         encoder_ = std::make_unique<encode::encoder>(*g_);
@@ -204,14 +226,14 @@ private:
     /// Post-checks (Filter, Replan) on the current assignment's history; returns
     /// whether it is feasible and collects the failing Replan inputs.
     bool post_check(std::vector<nogood>& failing, std::vector<refutation>& why) {
-        if (!table_.has(strategy_kind::filter) && !table_.has(strategy_kind::replan)) return true;
-        const bool any_replan = table_.has(strategy_kind::replan);
+        if (!strat_.has(strategy_kind::filter) && !strat_.has(strategy_kind::replan)) return true;
+        const bool any_replan = strat_.has(strategy_kind::replan);
         bool feasible = true;
         std::vector<int> values;
         for (int t = 0; t <= horizon_; ++t) {
             for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
                 const auto& gc = g_->checks[c];
-                auto kind = table_.kinds[gc.kind];
+                auto kind = strat_.kind(gc.kind);
                 if (kind != strategy_kind::filter && kind != strategy_kind::replan) continue;
                 bool applies = true;
                 for (auto g : gc.guards) applies = applies && (holds(encoder_->state_var(t, g.index)) != g.negated);
@@ -272,7 +294,7 @@ private:
             outcome_ = outcome::done;
             return true;
         }
-        if (failing.empty() || table_.mode == replan_mode::incremental) {
+        if (failing.empty() || strat_.replan() == replan_mode::incremental) {
             // Filter: block the candidate; Replan incremental: forbid the inputs in every state.
             if (failing.empty() ? block_in_search(p) : true) {
                 for (std::size_t k = before; k < nogoods_.size(); ++k)
@@ -291,7 +313,7 @@ private:
     }
 
     bool restarts_with_replan() const {
-        return table_.has(strategy_kind::replan) && table_.mode != replan_mode::incremental;
+        return strat_.has(strategy_kind::replan) && strat_.replan() != replan_mode::incremental;
     }
 
     void search(int makespan, solve_result& out) {
@@ -318,7 +340,7 @@ private:
                 if (outcome_ == outcome::done) return;
                 if (outcome_ == outcome::block_between_solves) {
                     block(pending_);
-                } else if (table_.mode == replan_mode::batch && ++refuted_in_batch < opt_.batch) {
+                } else if (strat_.replan() == replan_mode::batch && ++refuted_in_batch < opt_.batch) {
                     block(pending_);  // collect more refutations before restarting
                 } else {
                     refuted_in_batch = 0;
@@ -341,13 +363,13 @@ private:
         }
         if (propagator_)
             for (std::size_t k = 0; k < stats_.checks.size(); ++k)
-                if (table_.kinds[k] == strategy_kind::interleaved) stats_.checks[k].nogoods += propagator_->nogoods(k);
+                if (strat_.kind(k) == strategy_kind::interleaved) stats_.checks[k].nogoods += propagator_->nogoods(k);
         out.stats = std::move(stats_);
     }
 
     const typename D::instance* in_;
     const model::ground_problem* g_;
-    strategy_table table_;
+    Strategies strat_;
     solve_options opt_;
     clock::time_point start_;
     statistics stats_;
