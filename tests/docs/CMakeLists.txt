@@ -1,0 +1,21 @@
+# Every C++ snippet of the documentation builds and runs: the ```cpp blocks of
+# each page of docs/ and of README.md form one program (extract_snippets.cmake),
+# run from the source tree so that "../shared/..." finds the reference
+# material, as the README's commands do. Editing a page re-runs CMake.
+include(${CMAKE_CURRENT_SOURCE_DIR}/extract_snippets.cmake)
+
+file(GLOB hybrid_doc_pages CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)
+list(APPEND hybrid_doc_pages ${PROJECT_SOURCE_DIR}/README.md)
+foreach(page ${hybrid_doc_pages})
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${page})
+  get_filename_component(name ${page} NAME_WE)
+  set(unit ${CMAKE_CURRENT_BINARY_DIR}/snippets/${name}.cpp)
+  hybrid_extract_snippets(${page} ${unit} found)
+  if(NOT found)
+    continue()
+  endif()
+  add_executable(docs_${name} ${unit})
+  target_link_libraries(docs_${name} PRIVATE hybrid_dev nlohmann_json::nlohmann_json)
+  target_include_directories(docs_${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tools)
+  add_test(NAME docs.${name} COMMAND docs_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endforeach()
