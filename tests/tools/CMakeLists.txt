@@ -1,0 +1,10 @@
+# Tests of the command-line tools, run as the user runs them: the built binary.
+if(TARGET hybrid-plan)
+  foreach(part errors dump_check output dimacs)
+    hybrid_add_test(tools_hybrid_plan_${part} hybrid_plan_${part}.cpp)
+    target_compile_definitions(tools_hybrid_plan_${part} PRIVATE HYBRID_PLAN_TOOL="$<TARGET_FILE:hybrid-plan>")
+    add_dependencies(tools_hybrid_plan_${part} hybrid-plan)
+  endforeach()
+  find_program(HYBRID_MINISAT minisat REQUIRED)
+  target_compile_definitions(tools_hybrid_plan_dimacs PRIVATE HYBRID_MINISAT="${HYBRID_MINISAT}")
+endif()

@@ -1,0 +1,109 @@
+// hybrid-plan's JSON: every statistics field, the plans of --print-plans under
+// each strategy, --incremental and --timeout.
+#include <catch2/catch.hpp>
+
+#include <set>
+
+#include <nlohmann/json.hpp>
+
+#include "run_tool.hpp"
+
+using namespace tool_test;
+using nlohmann::json;
+
+namespace {
+
+json run_json(const std::string& arguments, int expected_exit = 0) {
+    INFO("hybrid-plan " << arguments);
+    const run_result r = run(arguments);
+    INFO("stderr: " << r.err);
+    CHECK(r.exit_code == expected_exit);
+    REQUIRE(json::accept(r.out));
+    return json::parse(r.out);
+}
+
+std::set<std::string> plan_set(const json& j) {
+    std::set<std::string> plans;
+    for (const auto& p : j.at("plan_list")) plans.insert(p.get<std::string>());
+    CHECK(plans.size() == j.at("plan_list").size());  // no plan twice
+    return plans;
+}
+
+} // namespace
+
+TEST_CASE("hybrid-plan prints one JSON object with every statistics field", "[tools][hybrid-plan]") {
+    const json j = run_json("--instance " + shared("instances/legged/ll-01.json") + " --strategy leg=pre,bal=int --mode first");
+    CHECK(j.at("instance") == "ll-01");
+    CHECK(j.at("strategy") == "leg=pre,bal=int");
+    CHECK(j.at("mode") == "first");
+    CHECK(j.at("horizon") == 5);
+    for (const char* field : {"time_first", "time_all", "ll_time", "peak_rss_mb", "feasible_pct"})
+        CHECK(j.at(field).is_number());
+    for (const char* field : {"ll_count", "infeasible_first", "infeasible_all", "plans"})
+        CHECK(j.at(field).is_number_unsigned());
+    CHECK(j.at("plans") == 1);
+    CHECK(j.at("timed_out") == false);
+    CHECK(!j.contains("plan_list"));
+    REQUIRE(j.at("checks").size() == 2);
+    CHECK(j.at("checks").at("leg").at("strategy") == "pre");
+    CHECK(j.at("checks").at("bal").at("strategy") == "int");
+    for (const auto& [name, c] : j.at("checks").items())
+        for (const char* field : {"count", "cache_hits", "time", "nogoods"}) CHECK(c.at(field).is_number());
+    CHECK(j.at("checks").at("leg").at("count") == 10000);  // Pre computes every (leg cell, CM cell) once
+    for (const char* field : {"solves", "restarts", "decisions", "conflicts", "propagations", "variables", "clauses",
+                              "encode_time", "precompute_time"})
+        CHECK(j.at("search").at(field).is_number());
+}
+
+TEST_CASE("hybrid-plan spells out the strategy of every check", "[tools][hybrid-plan]") {
+    const json j = run_json("--instance " + shared("instances/manipulation/rm-01.json") + " --strategy all=int-la --mode first");
+    CHECK(j.at("strategy") == "rob=int-la,pay=int-la");
+    CHECK(j.at("checks").at("pay").at("strategy") == "int-la");
+}
+
+TEST_CASE("hybrid-plan --print-plans: the plans of tl-01 are the same under every strategy", "[tools][hybrid-plan]") {
+    const std::string tl01 = shared("instances/tiny/tl-01.json");
+    const json expected = json::parse(slurp(shared("instances/tiny/expected.json"))).at("tl-01");
+    const json reference = run_json("--instance " + tl01 + " --strategy all=int --mode all --print-plans");
+    const std::set<std::string> plans = plan_set(reference);
+    CHECK(plans.size() == expected.at("plans").get<std::size_t>());
+    CHECK(reference.at("plans") == expected.at("plans"));
+    for (const char* spec : {"all=filt", "all=repl", "leg=pre,bal=int", "all=int-la", "all=repl-inc", "all=repl-batch"}) {
+        INFO(spec);
+        const json j = run_json("--instance " + tl01 + " --strategy " + spec + " --mode all --print-plans");
+        CHECK(plan_set(j) == plans);
+        CHECK(j.at("time_first").is_number());
+    }
+    // Without checks every candidate is a plan.
+    const json candidates = run_json("--instance " + tl01 + " --strategy all=none --mode all --print-plans");
+    CHECK(plan_set(candidates).size() == expected.at("candidates").get<std::size_t>());
+}
+
+TEST_CASE("hybrid-plan --max-plans caps ALL, and time_first is null without a plan", "[tools][hybrid-plan]") {
+    const std::string tl01 = shared("instances/tiny/tl-01.json");
+    CHECK(run_json("--instance " + tl01 + " --strategy all=int --mode all --max-plans 3").at("plans") == 3);
+    std::string text = slurp(shared("instances/legged/ll-01.json"));
+    text.replace(text.find("\"horizon\": 5"), 12, "\"horizon\": 2");
+    const json none = run_json("--instance " + write_temp("ll-01-h2.json", text) + " --strategy all=int --mode first --print-plans");
+    CHECK(none.at("plans") == 0);
+    CHECK(none.at("time_first").is_null());
+    CHECK(none.at("plan_list").empty());
+}
+
+TEST_CASE("hybrid-plan --incremental finds the smallest makespan", "[tools][hybrid-plan]") {
+    const json j = run_json("--instance " + shared("instances/legged/ll-01.json") +
+                            " --strategy leg=pre,bal=int --mode first --incremental 8");
+    CHECK(j.at("horizon") == 5);
+    CHECK(j.at("plans") == 1);
+    const json too_short = run_json("--instance " + shared("instances/legged/ll-01.json") +
+                                    " --strategy leg=pre,bal=int --mode first --incremental 3");
+    CHECK(too_short.at("plans") == 0);
+    CHECK(too_short.at("horizon").is_null());
+}
+
+TEST_CASE("hybrid-plan --timeout stops a long run with exit code 3", "[tools][hybrid-plan]") {
+    const json j = run_json("--instance " + shared("instances/legged/ll-02.json") + " --strategy all=filt --mode all --timeout 0.5",
+                            3);
+    CHECK(j.at("timed_out") == true);
+    CHECK(j.at("time_all").get<double>() < 5);
+}
