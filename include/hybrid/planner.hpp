@@ -50,7 +50,7 @@ public:
     void write_dimacs(std::ostream& out, const solve_options& opt = {}) const {
         strategy::engine<D, composition> e(in_, ground_, composition{}, opt);
         auto buf = e.formula(makespan(opt));
-        sat::write_dimacs(out, sat::cnf{buf.num_vars, std::move(buf.clauses)});
+        sat::write_dimacs(out, sat::cnf{buf.num_vars, buf.clauses()});
     }
 
     /// Why p is not a feasible plan, or nullopt (the independent validator).

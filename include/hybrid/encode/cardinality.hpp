@@ -40,16 +40,18 @@ template <clause_sink S> sat::lit ladder(S& s, std::span<const sat::lit> x, bool
     return prev;
 }
 
-/// The literal of a ∧ b ∧ … defined exactly (f <-> conjunction).
-template <clause_sink S> sat::lit conjunction(S& s, std::span<const sat::lit> x) {
+/// The literal of a ∧ b ∧ … defined exactly (f <-> conjunction); `scratch`
+/// is reused for the long clause so that a hot encoding loop does not allocate.
+template <clause_sink S>
+sat::lit conjunction(S& s, std::span<const sat::lit> x, std::vector<sat::lit>& scratch) {
     if (x.size() == 1) return x[0];
     sat::lit f = sat::lit::positive(s.new_var());
-    std::vector<sat::lit> back{f};
+    scratch.assign(1, f);
     for (sat::lit l : x) {
         clause(s, {~f, l});
-        back.push_back(~l);
+        scratch.push_back(~l);
     }
-    s.add_clause(back);
+    s.add_clause(scratch);
     return f;
 }
 

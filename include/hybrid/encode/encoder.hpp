@@ -185,7 +185,7 @@ private:
             const auto& eff = g_->effects[e];
             c.assign(1, sat::lit::positive(action_var(t, eff.action)));
             for (auto l : eff.conditions) c.push_back(state_lit(t, l));
-            fires[e] = conjunction(s, c);
+            fires[e] = conjunction(s, c, scratch_);
             clause(s, {~fires[e], state_lit(t + 1, eff.target)});
         }
         // Explanatory frame axioms. A functional fluent needs only the positive
@@ -208,6 +208,7 @@ private:
     std::vector<sat::var> state_base_, action_base_;
     std::vector<at_least_counter> counters_;
     std::map<int, sat::lit> activation_;
+    std::vector<sat::lit> scratch_;
 };
 
 } // namespace hybrid::encode
