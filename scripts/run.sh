@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the tool of the main job and runs it; the exit status is the tool's
-# (hybrid-sat: 10 satisfiable, 20 unsatisfiable, 1 bad input).
+# (hybrid-plan: 0 the run completed, 1 bad input, 3 the time limit stopped it).
 #   BUILD_DIR   build tree (default: build, relative to the repository)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
@@ -8,8 +8,8 @@ cd "$root"
 
 # The main job: a tool from tools/ (built into $BUILD_DIR/tools/) and its arguments,
 # relative to the repository root.
-main_tool=hybrid-sat
-main_args=(../shared/cnf/rand3-100-1.cnf)
+main_tool=hybrid-plan
+main_args=(--instance ../shared/instances/legged/ll-01.json --strategy leg=pre,bal=int --mode first --print-plans)
 
 build_dir=${BUILD_DIR:-build}
 BUILD_DIR=$build_dir scripts/configure.sh >&2
