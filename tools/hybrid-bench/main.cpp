@@ -96,16 +96,9 @@ int merge(int argc, char** argv) {
         else shards.emplace_back(a);
     }
     if (out.empty() || shards.empty()) throw usage_error("merge: needs --out DIR and at least one SHARD_DIR");
-    std::vector<hybrid::bench::run_record> records;
-    for (const auto& dir : shards) {
-        auto part = hybrid::bench::read_runs(dir);
-        records.insert(records.end(), part.begin(), part.end());
-    }
-    for (std::size_t i = 0; i < records.size(); ++i)  // two shards of one sweep never share a run
-        for (std::size_t j = 0; j < i; ++j)
-            if (records[i].domain == records[j].domain && records[i].run == records[j].run)
-                throw usage_error("merge: run " + std::to_string(records[i].run) + " of " + records[i].domain +
-                                  " appears twice (the same shard given twice?)");
+    std::vector<std::vector<hybrid::bench::run_record>> parts;
+    for (const auto& dir : shards) parts.push_back(hybrid::bench::read_runs(dir));
+    const auto records = hybrid::bench::merge_runs(parts);
     write(records, out);
     return 0;
 }

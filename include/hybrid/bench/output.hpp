@@ -2,6 +2,7 @@
 // The files of a benchmark directory: runs.jsonl, runs.csv, tables.md and the
 // plots. Each text file is written to a temporary name and renamed, so that a
 // reader never sees half a file; runs.jsonl is read back for `merge`.
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -48,6 +49,27 @@ inline std::vector<run_record> read_runs(const std::string& dir) {
     std::string line;
     for (int n = 1; std::getline(f, line); ++n)
         if (!line.empty()) out.push_back(record_from_json(line, path + ":" + std::to_string(n)));
+    return out;
+}
+
+/// The runs of several shards as one sweep: domains in the order they first
+/// appear, runs in sweep order. A run present twice (a shard given twice) is refused.
+inline std::vector<run_record> merge_runs(const std::vector<std::vector<run_record>>& shards) {
+    std::vector<run_record> out;
+    std::vector<std::string> domains;
+    for (const auto& shard : shards)
+        for (const auto& r : shard) {
+            out.push_back(r);
+            if (std::find(domains.begin(), domains.end(), r.domain) == domains.end()) domains.push_back(r.domain);
+        }
+    auto rank = [&](const run_record& r) {
+        return std::pair(std::find(domains.begin(), domains.end(), r.domain) - domains.begin(), r.run);
+    };
+    std::sort(out.begin(), out.end(), [&](const auto& a, const auto& b) { return rank(a) < rank(b); });
+    for (std::size_t i = 1; i < out.size(); ++i)
+        if (rank(out[i]) == rank(out[i - 1]))
+            throw usage_error("merge: run " + std::to_string(out[i].run) + " of " + out[i].domain +
+                              " appears twice (the same shard given twice?)");
     return out;
 }
 
