@@ -54,7 +54,8 @@ inline std::string domain_plots(const domain_runs& d, const std::string& dir, st
             for (const auto* r : d.runs)
                 if (r->config == c && r->mode == mode::all && r->status == run_status::ok) t.push_back(r->stats.time_all);
             std::sort(t.begin(), t.end());
-            f << "# " << c << "\n0 0.001\n";  // a block per configuration (index in gnuplot)
+            f << "# " << c << "\n";  // a block per configuration (index in gnuplot)
+            if (t.empty()) f << "0 -\n";  // keeps the block, draws nothing
             for (std::size_t k = 0; k < t.size(); ++k) f << k + 1 << ' ' << std::max(t[k], 1e-3) << '\n';
             f << "\n\n";
         }
@@ -96,9 +97,10 @@ inline std::string domain_plots(const domain_runs& d, const std::string& dir, st
                                gnuplot_quote(base + "-time-all.dat") +
                                " using 0:k:xtic(1) with linespoints title columnheader(k)\n");
     gp += both("cactus", "set title " + gnuplot_quote(d.domain + ": instances whose ALL run finished, by time") +
-                             "\nset logscale y\nset ylabel 'seconds (log)'\nset xlabel 'instances solved'\nset key outside right\n"
+                             "\nset datafile missing '-'\nset logscale y\nset ylabel 'seconds (log)'\nset xlabel 'instances solved'\n"
+                             "set key outside right\nset xtics 1\nset xrange [0:" + std::to_string(d.instances.size()) + "]\n"
                              "set grid\nnames = " + names_q + "\nplot for [k=0:" + std::to_string(d.configs.size() - 1) + "] " +
-                             gnuplot_quote(base + "-cactus.dat") + " index k using 1:2 with steps title word(names, k+1)\n");
+                             gnuplot_quote(base + "-cactus.dat") + " index k using 1:2 with linespoints title word(names, k+1)\n");
     gp += both("check-effort", "set datafile missing '-'\nset title " +
                                    gnuplot_quote(d.domain + ": low-level checks computed (mean per instance)") +
                                    "\nset style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"

@@ -25,12 +25,14 @@ inline std::string number(double x) {
     return buf;
 }
 
-/// The mean of value(run) over the runs of (config, mode), and how many were stopped.
-template <class Value> std::string mean_cell(const domain_runs& d, const std::string& config, mode m, Value value) {
+/// The mean of value(run) over the runs of (config, mode) that `counts`, and how many were stopped.
+template <class Value, class Counts = bool (*)(const run_record&)>
+std::string mean_cell(const domain_runs& d, const std::string& config, mode m, Value value,
+                      Counts counts = [](const run_record&) { return true; }) {
     double sum = 0;
     int n = 0, stopped = 0;
     for (const auto* r : d.runs)
-        if (r->config == config && r->mode == m && r->status != run_status::error) {
+        if (r->config == config && r->mode == m && r->status != run_status::error && counts(*r)) {
             sum += value(*r);
             ++n;
             stopped += r->stopped();
@@ -61,7 +63,8 @@ inline std::string markdown_tables(const std::vector<run_record>& records) {
     for (const auto& d : group_by_domain(records)) {
         md += "## " + d.domain + "\n\n" + detail::limits_line(d) +
               " Cells are FIRST / ALL, averaged over the instances; [k]: k runs stopped by the time or "
-              "memory limit (their values are what was reached by then).\n\n";
+              "memory limit (their values are what was reached by then). Feasible % is averaged over the runs "
+              "that generated at least one candidate.\n\n";
         md += "### Table I — efficiency (" + d.domain + ")\n\n";
         md += "| configuration | time (s) | low-level time (s) | low-level checks | peak memory (MB) |\n";
         md += "|---|---:|---:|---:|---:|\n";
@@ -81,7 +84,8 @@ inline std::string markdown_tables(const std::vector<run_record>& records) {
                       return static_cast<double>(r.stats.infeasible_all);
                   }) + " | " + detail::mean_cell(d, c, mode::all, [](const run_record& r) {
                       return static_cast<double>(r.stats.plans);
-                  }) + " | " + detail::mean_cell(d, c, mode::all, [](const run_record& r) { return r.stats.feasible_pct; }) +
+                  }) + " | " + detail::mean_cell(d, c, mode::all, [](const run_record& r) { return r.stats.feasible_pct; },
+                                                 [](const run_record& r) { return r.stats.plans + r.stats.infeasible_all > 0; }) +
                   " |\n";
         md += "\n";
     }
