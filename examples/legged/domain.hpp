@@ -81,9 +81,9 @@ struct leg_reach {
 struct balance {
     static constexpr std::string_view name = "bal";
     static void reads(auto& r) {
-        for (int l = 0; l < 4; ++l) r.template read<grounded>(l);
-        for (int l = 0; l < 4; ++l) r.template read<leg_at>(l);
-        r.template read<cm_at>();
+        for (int l = 0; l < 4; ++l) r.template read<grounded>(l);                 // inputs 0..3
+        for (int l = 0; l < 4; ++l) r.template read_when<leg_at>(l, l);           // 4..7: only a grounded leg's cell counts
+        r.template read<cm_at>();                                                   // 8
     }
     static bool feasible(const instance& in, int, std::span<const int> v) {
         std::array<cell, 4> feet;

@@ -280,12 +280,24 @@ public:
     const typename D::instance& instance() const { return *layout_->in; }
     template <class Set> int count() const { return object_count<Set>(instance()); }
 
-    template <class F, class... Args> void read(Args... args) {
+    /// Appends the input F(args...) and returns its index among the check's inputs.
+    template <class F, class... Args> int read(Args... args) {
         HYBRID_REQUIRE_FLUENT(F);
         static_assert(sizeof...(Args) == detail::arity<typename F::params>,
                       "hybrid: read<F>(args...) takes exactly the fluent's arguments (a functional fluent is read whole)");
         const auto& s = layout_->template shape<F>();
-        out_->inputs.push_back({layout_->template row_atom<F>(args...), is_functional_v<F> ? s.values : 0});
+        out_->inputs.push_back({layout_->template row_atom<F>(args...), is_functional_v<F> ? s.values : 0, -1});
+        return static_cast<int>(out_->inputs.size()) - 1;
+    }
+
+    /// Like read, for an input that matters only when boolean input `condition`
+    /// (an index read returned) is 1: the check must then ignore its value.
+    template <class F, class... Args> int read_when(int condition, Args... args) {
+        if (condition < 0 || condition >= static_cast<int>(out_->inputs.size()) || out_->inputs[condition].size != 0)
+            throw usage_error("read_when: the condition must be an earlier boolean input of the same check");
+        int i = read<F>(args...);
+        out_->inputs[i].relevant_if = condition;
+        return i;
     }
 
     /// The check applies only where boolean fluent F(args...) has value `holds`.

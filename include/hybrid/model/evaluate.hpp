@@ -23,6 +23,7 @@ inline void read_inputs(const ground_check& c, const std::vector<bool>& state, s
             values.push_back(v);
         }
     }
+    c.canonicalize(values);
 }
 
 /// Whether the ground check applies to `state` (all its guards hold).

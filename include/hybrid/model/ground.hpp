@@ -42,10 +42,13 @@ struct action_group {
 };
 
 /// One read of a check: a boolean atom (size 0, value 0/1), or a value group
-/// (value = index in the group).
+/// (value = index in the group). With `relevant_if` >= 0 the input matters only
+/// when that (boolean) input of the same check is 1; otherwise its value is
+/// taken as 0 and it is left out of nogoods (a lifted leg's cell, for balance).
 struct check_input {
     std::int32_t first = 0;
     std::int32_t size = 0;  ///< 0 for a boolean atom
+    std::int32_t relevant_if = -1;
     std::int32_t domain() const { return size == 0 ? 2 : size; }
 };
 
@@ -58,6 +61,16 @@ struct ground_check {
     std::int32_t object = 0;
     std::vector<literal> guards;
     std::vector<check_input> inputs;
+
+    /// Whether input i matters under `values` (see check_input::relevant_if).
+    template <class Values> bool relevant(std::size_t i, const Values& values) const {
+        return inputs[i].relevant_if < 0 || values[inputs[i].relevant_if] == 1;
+    }
+    /// Sets the irrelevant inputs to 0, so that equal situations share one cache entry.
+    template <class Values> void canonicalize(Values& values) const {
+        for (std::size_t i = 0; i < inputs.size(); ++i)
+            if (!relevant(i, values)) values[i] = 0;
+    }
 };
 
 struct ground_problem {

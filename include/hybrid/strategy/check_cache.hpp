@@ -56,8 +56,12 @@ public:
     }
     std::uint64_t space(std::int32_t c) const { return space_[slot_[c]]; }
 
-    /// The check's answer on `values`, computed once per distinct input.
-    bool feasible(std::int32_t c, std::span<const int> values) {
+    /// The check's answer on `values`, computed once per distinct input
+    /// (inputs that do not matter are set to 0 first).
+    bool feasible(std::int32_t c, std::span<const int> raw) {
+        canonical_.assign(raw.begin(), raw.end());
+        g_->checks[c].canonicalize(canonical_);
+        std::span<const int> values(canonical_);
         auto& table = tables_[slot_[c]];
         std::uint64_t k = key(c, values);
         auto& st = stats_->checks[g_->checks[c].kind];
@@ -130,6 +134,7 @@ private:
     std::vector<std::int32_t> slot_;  // per ground check: its table
     std::vector<std::unordered_map<std::uint64_t, bool>> tables_;
     std::vector<std::uint64_t> space_;
+    std::vector<int> canonical_;
 };
 
 } // namespace hybrid::strategy

@@ -147,7 +147,8 @@ private:
         std::vector<sat::lit> c;
         for (auto g : gc.guards) c.push_back(~enc.state_lit(t, g));
         for (std::size_t i = 0; i < gc.inputs.size(); ++i)
-            c.push_back(~enc.state_lit(t, detail::input_literal(gc.inputs[i], ng.values[i], true)));
+            if (gc.relevant(i, ng.values))
+                c.push_back(~enc.state_lit(t, detail::input_literal(gc.inputs[i], ng.values[i], true)));
         return c;
     }
 
@@ -249,6 +250,7 @@ private:
                     }
                 }
                 if (cache_.feasible(c, values)) continue;
+                gc.canonicalize(values);
                 feasible = false;
                 if (opt_.on_refuted) why.push_back({c, t, values});
                 if (kind == strategy_kind::replan) failing.push_back({c, values});

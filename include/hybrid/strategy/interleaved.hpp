@@ -2,8 +2,9 @@
 // Interleaved: the checks run inside the SAT search, as a propagator of the
 // search template (sat/propagator.hpp). Each (ground check, state) pair is a
 // slot that watches its input atoms; the moment all inputs are assigned (and
-// its guards hold) the check is evaluated — cached — and a failure becomes the
-// nogood over exactly those input literals, a conflict the search backjumps
+// its guards hold; an input that does not matter — check_input::relevant_if —
+// needs no value) the check is evaluated — cached — and a failure becomes the
+// nogood over exactly the literals of the inputs that matter, a conflict the search backjumps
 // from. With look-ahead, a slot with one input left rules out the failing
 // values of that input by propagation. Total assignments are vetted too, and
 // then handed to the planner (on_total_assignment), which enumerates plans
@@ -69,7 +70,6 @@ public:
                 --sl.guards_false;
             } else {
                 values_[sl.first_value + e.input] = -1;
-                --sl.assigned;
             }
         }
         // Queued slots stay queued: examine() skips those no longer complete.
@@ -100,7 +100,7 @@ public:
 private:
     struct slot {
         std::int32_t check = 0, state = 0, first_value = 0;
-        int assigned = 0, guards_true = 0, guards_false = 0;
+        int guards_true = 0, guards_false = 0;
     };
     struct watcher {
         std::int32_t slot, input, value;  // input -1: a guard
@@ -128,20 +128,30 @@ private:
             trail_.push_back({w.slot, holds ? guard_held : guard_failed, level});
         } else if (w.value < 0) {  // boolean input
             values_[sl.first_value + w.input] = l.negated() ? 0 : 1;
-            ++sl.assigned;
             trail_.push_back({w.slot, w.input, level});
         } else if (!l.negated()) {  // functional input: its value atom became true
             values_[sl.first_value + w.input] = w.value;
-            ++sl.assigned;
             trail_.push_back({w.slot, w.input, level});
         } else {
             return;
         }
         const auto& gc = g_->checks[sl.check];
         if (sl.guards_false == 0 && sl.guards_true == static_cast<int>(gc.guards.size())) {
-            int missing = static_cast<int>(gc.inputs.size()) - sl.assigned;
-            if (missing == 0 || (missing == 1 && lookahead_[gc.kind])) queue_.push_back(w.slot);
+            int m = missing(sl);
+            if (m == 0 || (m == 1 && lookahead_[gc.kind])) queue_.push_back(w.slot);
         }
+    }
+
+    /// Inputs of the slot still unknown: unassigned and not made irrelevant.
+    int missing(const slot& sl) const {
+        const auto& gc = g_->checks[sl.check];
+        const int* v = values_.data() + sl.first_value;
+        int n = 0;
+        for (std::size_t i = 0; i < gc.inputs.size(); ++i) {
+            int r = gc.inputs[i].relevant_if;
+            n += v[i] < 0 && (r < 0 || v[r] != 0);
+        }
+        return n;
     }
 
     sat::lit input_lit(const slot& sl, std::size_t i, int value) const {
@@ -157,30 +167,36 @@ private:
         const auto& gc = g_->checks[sl.check];
         if (sl.guards_false > 0 || sl.guards_true != static_cast<int>(gc.guards.size())) return false;
         const int m = static_cast<int>(gc.inputs.size());
-        std::span<int> vals(values_.data() + sl.first_value, m);
-        if (sl.assigned == m) {
-            if (cache_->feasible(sl.check, vals)) return false;
+        const int unknown = missing(sl);
+        if (unknown > 1 || (unknown == 1 && !lookahead_[gc.kind])) return false;
+        vals_.assign(values_.begin() + sl.first_value, values_.begin() + sl.first_value + m);
+        int last = -1;  // the one unknown input (look-ahead)
+        for (int i = 0; i < m; ++i)
+            if (vals_[i] < 0) {
+                if (gc.relevant(i, vals_)) last = i;
+                else vals_[i] = 0;  // irrelevant: its canonical value
+            }
+        auto nogood_prefix = [&] {
             clause_.clear();
             for (auto g : gc.guards) clause_.push_back(~encoder_->state_lit(sl.state, g));
-            for (int i = 0; i < m; ++i) clause_.push_back(~input_lit(sl, i, vals[i]));
+            for (int i = 0; i < m; ++i)
+                if (i != last && gc.relevant(i, vals_)) clause_.push_back(~input_lit(sl, i, vals_[i]));
+        };
+        if (last < 0) {
+            if (cache_->feasible(sl.check, vals_)) return false;
+            nogood_prefix();
             s.add_clause_during_search(clause_);
             ++nogoods_[gc.kind];
             return true;
         }
-        if (sl.assigned != m - 1 || !lookahead_[gc.kind]) return false;
-        int missing = 0;
-        while (vals[missing] >= 0) ++missing;
-        for (int v = 0; v < gc.inputs[missing].domain(); ++v) {
-            sat::lit option = input_lit(sl, missing, v);
+        for (int v = 0; v < gc.inputs[last].domain(); ++v) {
+            sat::lit option = input_lit(sl, last, v);
             if (s.value(option) == sat::lbool::false_) continue;
-            vals[missing] = v;
-            bool ok = cache_->feasible(sl.check, vals);
-            vals[missing] = -1;
+            vals_[last] = v;
+            bool ok = cache_->feasible(sl.check, vals_);
+            if (!ok) nogood_prefix();  // with the tried value: it decides which inputs matter
+            vals_[last] = -1;
             if (ok) continue;
-            clause_.clear();
-            for (auto g : gc.guards) clause_.push_back(~encoder_->state_lit(sl.state, g));
-            for (int i = 0; i < m; ++i)
-                if (i != missing) clause_.push_back(~input_lit(sl, i, vals[i]));
             clause_.push_back(~option);
             s.add_clause_during_search(clause_);
             ++nogoods_[gc.kind];
@@ -199,6 +215,7 @@ private:
     std::vector<trail_entry> trail_;
     std::vector<std::int32_t> queue_;
     std::vector<sat::lit> clause_;
+    std::vector<int> vals_;
     std::vector<std::uint64_t> nogoods_ = std::vector<std::uint64_t>(interleaved_.size(), 0);
     std::function<bool()> on_total_;
 };
