@@ -1,0 +1,7 @@
+// expect: this fluent is not one of the domain's fluents
+#include "mini_domain.hpp"
+struct stray : hybrid::boolean_fluent<hybrid::args<mini::lamp>> {};
+struct stray_domain : mini::domain {
+    static void goal(auto& g) { g.require(g.template is<stray>(0)); }
+};
+int main() { return hybrid::model::lower<stray_domain>(mini::instance{}).num_atoms; }
