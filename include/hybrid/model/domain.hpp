@@ -50,8 +50,12 @@ template <class D> constexpr bool check_domain() {
                   "hybrid: a domain must list its checks: using checks = hybrid::list<...>; (empty if none)");
     // The rules on the entries only once the lists exist, so that a missing
     // list gives its one sentence rather than "no type named ...".
-    if constexpr (domain_type<D> && detail::is_list<typename D::fluents>::value &&
-                  detail::is_list<typename D::actions>::value && detail::is_list<typename D::checks>::value) {
+    if constexpr (requires {
+                      typename D::instance;
+                      requires detail::is_list<typename D::fluents>::value;
+                      requires detail::is_list<typename D::actions>::value;
+                      requires detail::is_list<typename D::checks>::value;
+                  }) {
         static_assert(detail::all_fluents<typename D::fluents>::value,
                       "hybrid: every entry of Domain::fluents must derive from boolean_fluent<args<...>> or functional_fluent<args<...>, Values>");
         static_assert(detail::all_actions<typename D::actions>::value,
