@@ -1,0 +1,7 @@
+# Reliability: differential tests of the solver and the planners, limits, faults in
+# user checks, and every error message (docs/reliability.md lists what each covers).
+hybrid_add_test(reliability_solver_differential solver_differential.cpp)
+hybrid_add_test(reliability_planning_differential_legged planning_differential_legged.cpp)
+hybrid_add_test(reliability_planning_differential_manipulation planning_differential_manipulation.cpp)
+# Pre on the balance check precomputes a million inputs per spec that gives it Pre.
+set_tests_properties(reliability_planning_differential_legged PROPERTIES LABELS slow)
