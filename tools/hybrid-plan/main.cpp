@@ -44,6 +44,8 @@ and horizon.
                       included, other checks left out) to OUT, then plan as usual
   --dump-check NAME   print a two-cell check's table as "x0 y0 x1 y1 0|1" lines
                       (legged: leg; manipulation: rob, pay) and exit, no planning
+  --render FILE       draw the first plan found: FILE.html, a page stepping through
+                      it; FILE.svg, one file per state (FILE-000.svg, FILE-001.svg, ...)
   --help              this text
 
 Exit code: 0 the run completed (with plans or without), 1 bad input or usage,
@@ -108,6 +110,10 @@ request parse_command_line(int argc, char** argv) {
             r.dimacs_path = value();
         } else if (flag == "--dump-check") {
             r.dump_check = value();
+        } else if (flag == "--render") {
+            r.render_path = value();
+            if (!r.render_path->ends_with(".html") && !r.render_path->ends_with(".svg"))
+                fail("--render expects FILE.html or FILE.svg, not '" + *r.render_path + "'");
         } else {
             fail("unknown option '" + std::string(flag) + "'");
         }

@@ -12,6 +12,7 @@
 #include <hybrid/plan.hpp>
 
 #include "json_output.hpp"
+#include "render/render.hpp"
 #include "request.hpp"
 
 namespace hybrid_plan {
@@ -45,6 +46,10 @@ template <class D> int plan_instance(const typename D::instance& in, const reque
         const P planner(in);
         if (r.dimacs_path) write_dimacs_file(planner, *r.dimacs_path, r.options);
         hybrid::solve_result result = planner.solve(r.options);
+        if (r.render_path) {
+            if (result.plans.empty()) std::cerr << "hybrid-plan: --render: no feasible plan to draw\n";
+            else hybrid::render::write_rendering(*r.render_path, in, planner.problem(), result.plans.front());
+        }
 
         // The statistics name each check's strategy as the spec does (int-la, repl-inc, ...).
         for (auto& c : result.stats.checks)

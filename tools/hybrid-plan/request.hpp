@@ -21,6 +21,7 @@ struct request {
     bool print_plans = false;
     std::optional<std::string> dimacs_path;   ///< --dimacs OUT
     std::optional<std::string> dump_check;    ///< --dump-check NAME
+    std::optional<std::string> render_path;   ///< --render FILE.html|FILE.svg: draw the first plan found
 };
 
 /// Per-domain entry points, one translation unit each (legged.cpp,
