@@ -124,7 +124,7 @@ private:
         for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
             if (strat_.kind(g_->checks[c].kind) != strategy_kind::pre) continue;
             check_limits();
-            auto table = precompute_table<D>(*in_, *g_, cache_, c, opt_.pre_limit);
+            auto table = precompute_table<D>(*in_, *g_, cache_, c, opt_.pre_limit, [this] { check_limits(); });
             pre_clauses_[c] = support_clauses(g_->checks[c], table);
         }
         stats_.precompute_seconds += std::chrono::duration<double>(clock::now() - t0).count();

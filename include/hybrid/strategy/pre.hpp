@@ -17,9 +17,12 @@
 namespace hybrid::strategy {
 
 /// The input table of ground check c: 1 where the check passes (first input slowest).
-template <class D>
+/// `check_limits` runs before each input is evaluated, so that a time limit or an
+/// interrupt stops a long precomputation (it throws to stop it).
+template <class D, class CheckLimits>
 std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const model::ground_problem& g,
-                                           check_cache<D>& cache, std::int32_t c, std::uint64_t limit) {
+                                           check_cache<D>& cache, std::int32_t c, std::uint64_t limit,
+                                           CheckLimits&& check_limits) {
     const auto& gc = g.checks[c];
     const std::uint64_t space = cache.space(c);
     if (space > limit)
@@ -51,6 +54,7 @@ std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const
     table.resize(space);
     std::vector<int> values(gc.inputs.size(), 0);
     for (std::uint64_t k = 0; k < space; ++k) {
+        check_limits();
         table[k] = cache.feasible(c, values);
         for (std::size_t i = values.size(); i-- > 0;) {  // next tuple, last input fastest
             if (++values[i] < gc.inputs[i].domain()) break;
