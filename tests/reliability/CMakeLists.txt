@@ -5,3 +5,4 @@ hybrid_add_test(reliability_planning_differential_legged planning_differential_l
 hybrid_add_test(reliability_planning_differential_manipulation planning_differential_manipulation.cpp)
 # Pre on the balance check precomputes a million inputs per spec that gives it Pre.
 set_tests_properties(reliability_planning_differential_legged PROPERTIES LABELS slow)
+hybrid_add_test(reliability_check_faults check_faults.cpp)
