@@ -1,0 +1,127 @@
+// strategy/engine.hpp: Replan's and Filter's refutations are true, a throwing
+// check stops the run with a check_error naming it, FIRST gives one plan, ALL
+// respects max_plans, a timeout gives partial statistics, Pre refuses an input
+// space that is too large.
+#include <catch2/catch.hpp>
+
+#include "legged/domain.hpp"
+#include "legged/load.hpp"
+#include "manipulation/domain.hpp"
+#include "manipulation/load.hpp"
+#include "support/planning.hpp"
+#include "support/toy_domain.hpp"
+
+using namespace hybrid;
+using test_support::run_spec;
+using test_support::shared;
+
+namespace {
+const std::vector<std::string> post_checked = {"all=filt", "all=repl", "all=repl-inc", "all=repl-batch"};
+
+/// Checks each refutation reported for each refuted candidate against the
+/// simulator and the check itself; returns the number of refuted candidates.
+template <class D> std::uint64_t check_refutations(const typename D::instance& in, const std::string& spec) {
+    std::uint64_t refuted = 0;
+    with_planner<D>(parse_strategy_spec(spec, check_names<D>()), [&]<class P>(P*) {
+        P planner(in);
+        const auto& g = planner.problem();
+        solve_options opt{.mode = mode::all};
+        opt.on_refuted = [&](const plan& p, const std::vector<refutation>& why) {
+            ++refuted;
+            CHECK_FALSE(planner.validate(p, false));  // a candidate
+            CHECK(planner.validate(p).has_value());    // but not feasible
+            REQUIRE_FALSE(why.empty());
+            std::vector<model::state> history;
+            REQUIRE_FALSE(model::simulator(g).run(p, history));
+            std::vector<int> values;
+            for (const auto& r : why) {
+                REQUIRE(r.state >= 0);
+                REQUIRE(r.state < static_cast<int>(history.size()));
+                const auto& c = g.checks.at(r.check);
+                CHECK(model::applies(c, history[r.state]));
+                model::read_inputs(c, history[r.state], values);
+                CHECK(values == r.values);
+                CHECK_FALSE(model::evaluate_check<D>(in, c.kind, c.object, r.values));
+            }
+        };
+        auto r = planner.solve(opt);
+        CHECK(r.stats.infeasible_all == refuted);
+        for (const auto& p : r.plans) CHECK_FALSE(planner.validate(p));
+    });
+    return refuted;
+}
+} // namespace
+
+TEST_CASE("Replan and Filter: each refutation is violated by its candidate") {
+    toy::instance toy{.cells = 3, .horizon = 5, .max_on = 2, .forbidden = 1};
+    auto legged_in = legged::load_instance(shared("instances/tiny/tl-02.json"));
+    auto manip_in = manipulation::load_instance(shared("instances/tiny/tm-01.json"));
+    for (const auto& spec : post_checked) {
+        CAPTURE(spec);
+        CHECK(check_refutations<toy::domain>(toy, spec) > 0);
+        CHECK(check_refutations<legged::domain>(legged_in, spec) > 0);
+        CHECK(check_refutations<manipulation::domain>(manip_in, spec) > 0);
+    }
+    CHECK(check_refutations<legged::domain>(legged_in, "leg=pre,bal=repl") > 0);
+    CHECK(check_refutations<legged::domain>(legged_in, "leg=filt,bal=repl-inc") > 0);
+}
+
+TEST_CASE("a check that throws stops the run with a check_error naming the check and its input") {
+    toy::instance in{.cells = 3, .horizon = 5, .max_on = 3, .throw_at = 2};
+    for (const char* strategy : {"pre", "int", "int-la", "filt", "repl", "repl-inc", "repl-batch"}) {
+        CAPTURE(strategy);
+        std::string msg;
+        try {
+            run_spec<toy::domain>(in, std::string("power=") + strategy + ",glare=none", {.mode = mode::all});
+        } catch (const check_error& e) {
+            msg = e.what();
+        }
+        CHECK_THAT(msg, Catch::StartsWith("check 'power' threw on object 0, input (on(0)=") &&
+                            Catch::EndsWith("): power meter broken"));
+    }
+}
+
+TEST_CASE("FIRST returns exactly one plan; ALL stops at max_plans exactly") {
+    auto in = manipulation::load_instance(shared("instances/tiny/tm-01.json"));  // 94 feasible plans
+    for (const char* spec : {"all=pre", "all=int", "all=int-la", "all=filt", "all=repl", "all=repl-inc", "all=repl-batch",
+                             "rob=pre,pay=int", "rob=filt,pay=repl"}) {
+        CAPTURE(spec);
+        auto first = run_spec<manipulation::domain>(in, spec, {.mode = mode::first});
+        CHECK(first.plans.size() == 1);
+        CHECK(first.stats.plans == 1);
+        CHECK(first.stats.time_first >= 0);
+        CHECK(first.invalid.empty());
+        for (std::uint64_t cap : {1, 7, 93, 94, 95}) {
+            auto all = run_spec<manipulation::domain>(in, spec, {.mode = mode::all, .max_plans = cap});
+            CHECK(all.plans.size() == std::min<std::uint64_t>(cap, 94));
+            CHECK(all.plan_set().size() == all.plans.size());
+            CHECK(all.invalid.empty());
+        }
+    }
+    auto none = run_spec<manipulation::domain>(manipulation::load_instance(shared("instances/tiny/tm-02.json")), "all=int",
+                                               {.mode = mode::first, .makespan = 1});
+    CHECK(none.plans.empty());
+    CHECK(none.stats.time_first == -1);
+}
+
+TEST_CASE("a timeout returns partial statistics") {
+    auto in = legged::load_instance(shared("instances/legged/ll-05.json"));
+    for (const char* spec : {"all=filt", "leg=pre,bal=int"}) {
+        CAPTURE(spec);
+        auto r = run_spec<legged::domain>(in, spec, {.mode = mode::all, .timeout = 0.5});
+        CHECK(r.stats.timed_out);
+        CHECK(r.stats.time_all < 5);
+        CHECK(r.stats.plans == r.plans.size());
+        CHECK(r.invalid.empty());
+    }
+    auto quick = run_spec<legged::domain>(legged::load_instance(shared("instances/legged/ll-01.json")), "leg=pre,bal=int",
+                                          {.mode = mode::all, .timeout = 60});
+    CHECK_FALSE(quick.stats.timed_out);
+}
+
+TEST_CASE("Pre on an input space too large is refused with usage_error") {
+    auto in = legged::load_instance(shared("instances/tiny/tl-01.json"));
+    CHECK_THROWS_WITH(run_spec<legged::domain>(in, "leg=int,bal=pre", {}), Catch::StartsWith("Pre on check 'bal'"));
+    CHECK_THROWS_AS(run_spec<legged::domain>(in, "all=pre", {}), usage_error);
+    CHECK_NOTHROW(run_spec<legged::domain>(in, "leg=pre,bal=int", {}));
+}
