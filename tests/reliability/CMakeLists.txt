@@ -6,3 +6,4 @@ hybrid_add_test(reliability_planning_differential_manipulation planning_differen
 # Pre on the balance check precomputes a million inputs per spec that gives it Pre.
 set_tests_properties(reliability_planning_differential_legged PROPERTIES LABELS slow)
 hybrid_add_test(reliability_check_faults check_faults.cpp)
+hybrid_add_test(reliability_inconsistent_check_debug inconsistent_check_debug.cpp)

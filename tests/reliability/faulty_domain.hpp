@@ -3,8 +3,10 @@
 // misbehaves as the instance says: it throws, answers differently for one input, or is
 // slow. The faults a planner must survive without a crash or a wrong answer.
 #include <chrono>
+#include <map>
 #include <stdexcept>
 #include <thread>
+#include <vector>
 
 #include "support/toy_domain.hpp"
 
@@ -15,7 +17,7 @@ enum class fault { none, throws, flips, sleeps };
 struct instance : toy::instance {
     fault behaviour = fault::none;
     double sleep_seconds = 0;  ///< fault::sleeps: per call
-    mutable int calls = 0;     ///< fault::flips: the answer alternates with every call
+    mutable std::map<std::vector<int>, int> calls;  ///< fault::flips: per input, the answer alternates
 };
 
 /// Reads every lamp, like toy's power check; passes unless its fault says otherwise.
@@ -29,7 +31,7 @@ struct probe {
         case fault::throws:
             if (v[0] == 1) throw std::runtime_error("probe sensor offline");
             return true;
-        case fault::flips: return ++in.calls % 2 == 0;
+        case fault::flips: return in.calls[std::vector<int>(v.begin(), v.end())]++ % 2 == 0;
         case fault::sleeps: std::this_thread::sleep_for(std::chrono::duration<double>(in.sleep_seconds)); return true;
         case fault::none: return true;
         }
