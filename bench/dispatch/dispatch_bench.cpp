@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <hybrid/dispatch.hpp>
+#include <hybrid/runtime_planner.hpp>
 
 #include "legged/domain.hpp"
 #include "legged/load.hpp"
@@ -34,19 +35,13 @@ void compare(const typename D::instance& in, const std::string& name, const std:
     const hybrid::solve_options opt{.mode = hybrid::mode::all, .max_plans = 10000, .timeout = 120};
     std::uint64_t plans_static = 0, plans_dynamic = 0;
     double t_static = 0;
-    hybrid::strategy::strategy_table table;
     hybrid::with_planner<D>(choices, [&]<class P>(P*) {
         P planner(in);
-        table = P::strategies();
         t_static = median_seconds(reps, [&] { plans_static = planner.solve(opt).stats.plans; });
         return 0;
     });
-    const auto ground = hybrid::model::lower<D>(in);
-    double t_dynamic = median_seconds(reps, [&] {
-        hybrid::strategy::engine<D, hybrid::strategy::dynamic_strategies> e(
-            in, ground, hybrid::strategy::dynamic_strategies(table), opt);
-        plans_dynamic = e.run(in.horizon).stats.plans;
-    });
+    const auto dynamic = hybrid::make_runtime_planner<D>(in, choices);
+    double t_dynamic = median_seconds(reps, [&] { plans_dynamic = dynamic->solve(opt).stats.plans; });
     std::cout << "| " << name << " | " << spec << " | " << plans_static << " | " << plans_dynamic << " | " << t_static
               << " | " << t_dynamic << " | " << t_static / t_dynamic << " |" << std::endl;
     if (plans_static != plans_dynamic) throw std::runtime_error("the two variants disagree on " + name);

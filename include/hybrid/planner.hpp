@@ -7,9 +7,11 @@
 //                                     hybrid::Interleaved<legged::balance>>;
 //     auto result = planner{instance}.solve({.mode = hybrid::mode::all, .max_plans = 10000});
 //
-// The domain is lowered once, at construction; each solve runs the search
-// loop of strategy/engine.hpp with the composition's strategy table, fixed at
-// compile time.
+// The domain is lowered once, at construction. The composition is checked at
+// compile time (one sentence per mistake, strategy/composition.hpp) and fixed
+// as a table of constants; each solve runs the search of strategy/engine.hpp,
+// which is compiled once per domain, so that many compositions stay cheap to
+// build (hybrid-plan instantiates 8^k of them, dispatch.hpp).
 #include <ostream>
 
 #include "encode/encoder.hpp"
@@ -42,13 +44,13 @@ public:
     }
 
     solve_result solve(const solve_options& opt = {}) const {
-        strategy::engine<D, composition> e(in_, ground_, composition{}, opt);
+        strategy::engine<D> e(in_, ground_, strategies(), opt);
         return e.run(makespan(opt));
     }
 
     /// The CNF of the problem at the makespan: encoding, Pre's constraints, goal.
     void write_dimacs(std::ostream& out, const solve_options& opt = {}) const {
-        strategy::engine<D, composition> e(in_, ground_, composition{}, opt);
+        strategy::engine<D> e(in_, ground_, strategies(), opt);
         auto buf = e.formula(makespan(opt));
         sat::write_dimacs(out, sat::cnf{buf.num_vars, buf.clauses()});
     }

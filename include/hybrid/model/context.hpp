@@ -80,11 +80,17 @@ template <class D> struct layout {
     }
 
     template <class F> const table_shape& shape() const { return fluent_shapes[index_of_v<F, fluents>]; }
+    template <class F> static std::string fluent_name() {
+        if constexpr (requires { F::name; })
+            return "fluent " + std::string(F::name);
+        else
+            return "fluent #" + std::to_string(index_of_v<F, fluents>);
+    }
 
     /// Atom of boolean fluent F(args), or first atom of the value group of functional F(args).
     template <class F, class... Args> std::int32_t row_atom(Args... args) const {
         const auto& s = shape<F>();
-        return s.offset + detail::flatten(s, {static_cast<int>(args)...}, "fluent") * s.values;
+        return s.offset + detail::flatten(s, {static_cast<int>(args)...}, fluent_name<F>()) * s.values;
     }
     template <class A, class... Args> std::int32_t action_index(Args... args) const {
         const auto& s = action_shapes[index_of_v<A, actions>];

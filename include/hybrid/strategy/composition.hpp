@@ -73,11 +73,6 @@ template <class D, class... P> struct composition {
     }();
     static_assert(modes_agree, "hybrid::planner: all Replan policies of one planner must use the same replan_mode");
 
-    // The engine's questions (strategy/engine.hpp), answered by constants.
-    static constexpr strategy_kind kind(std::size_t k) { return kinds[k]; }
-    static constexpr bool lookahead(std::size_t k) { return lookaheads[k]; }
-    static constexpr replan_mode replan() { return mode; }
-    static constexpr bool has(strategy_kind s) { return any(s); }
 };
 
 } // namespace hybrid::strategy

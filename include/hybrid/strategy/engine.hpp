@@ -45,35 +45,19 @@ struct strategy_table {
     }
 };
 
-/// Strategies chosen at run time through a virtual interface — the baseline
-/// that shows what compile-time composition saves (bench/dispatch/). A planner
-/// uses its composition (composition.hpp) instead, whose answers are constants.
-class dynamic_strategies {
-public:
-    explicit dynamic_strategies(strategy_table t) : t_(std::move(t)) {}
-    virtual ~dynamic_strategies() = default;
-    virtual strategy_kind kind(std::size_t k) const { return t_.kinds[k]; }
-    virtual bool lookahead(std::size_t k) const { return t_.lookahead[k]; }
-    virtual replan_mode replan() const { return t_.mode; }
-    virtual bool has(strategy_kind s) const { return t_.has(s); }
-
-private:
-    strategy_table t_;
-};
-
-/// The search loop for one composition `Strategies`: kind(k), lookahead(k),
-/// replan() and has(s) — constants for a compile-time composition.
-template <class D, class Strategies> class engine {
+/// The search loop, compiled once per domain; a planner hands it its
+/// composition as a table of constants (planner.hpp).
+template <class D> class engine {
     using clock = std::chrono::steady_clock;
     using propagator_type = check_propagator<D>;
     using solver_type = sat::solver<propagator_type>;
 
 public:
-    engine(const typename D::instance& in, const model::ground_problem& g, Strategies strategies,
+    engine(const typename D::instance& in, const model::ground_problem& g, strategy_table strategies,
            const solve_options& opt)
         : in_(&in), g_(&g), strat_(std::move(strategies)), opt_(opt), start_(clock::now()), cache_(in, g, stats_) {
         for (std::size_t k = 0; k < g.check_names.size(); ++k)
-            stats_.checks.push_back({g.check_names[k], strategy_name(static_cast<int>(strat_.kind(k))), 0, 0, 0, 0});
+            stats_.checks.push_back({g.check_names[k], strategy_name(static_cast<int>(strat_.kinds[k])), 0, 0, 0, 0});
     }
 
     solve_result run(int makespan) {
@@ -122,7 +106,7 @@ private:
         auto t0 = clock::now();
         pre_clauses_.resize(g_->checks.size());
         for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
-            if (strat_.kind(g_->checks[c].kind) != strategy_kind::pre) continue;
+            if (strat_.kinds[g_->checks[c].kind] != strategy_kind::pre) continue;
             check_limits();
             auto table = precompute_table<D>(*in_, *g_, cache_, c, opt_.pre_limit, [this] { check_limits(); });
             pre_clauses_[c] = support_clauses(g_->checks[c], table);
@@ -158,8 +142,8 @@ private:
         auto t0 = clock::now();
         std::vector<char> interleaved, lookahead;
         for (std::size_t k = 0; k < g_->check_names.size(); ++k) {
-            interleaved.push_back(strat_.kind(k) == strategy_kind::interleaved);
-            lookahead.push_back(strat_.lookahead(k));
+            interleaved.push_back(strat_.kinds[k] == strategy_kind::interleaved);
+            lookahead.push_back(strat_.lookahead[k]);
         }
         propagator_ = std::make_unique<propagator_type>(*g_, cache_, std::move(interleaved), std::move(lookahead));
         propagator_->on_total_assignment([this] { return consider_total_assignment(); });
@@ -169,6 +153,7 @@ private:
         goal_added_ = false;
         grow(n);
         for (const auto& p : found_) block(p);
+        for (const auto& p : filtered_) block(p);
         stats_.encode_seconds += std::chrono::duration<double>(clock::now() - t0).count();
     }
 
@@ -234,7 +219,7 @@ private:
         for (int t = 0; t <= horizon_; ++t) {
             for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
                 const auto& gc = g_->checks[c];
-                auto kind = strat_.kind(gc.kind);
+                auto kind = strat_.kinds[gc.kind];
                 if (kind != strategy_kind::filter && kind != strategy_kind::replan) continue;
                 bool applies = true;
                 for (auto g : gc.guards) applies = applies && (holds(encoder_->state_var(t, g.index)) != g.negated);
@@ -296,7 +281,8 @@ private:
             outcome_ = outcome::done;
             return true;
         }
-        if (failing.empty() || strat_.replan() == replan_mode::incremental) {
+        if (failing.empty() && restarts_with_replan()) filtered_.push_back(p);  // stays discarded across restarts
+        if (failing.empty() || strat_.mode == replan_mode::incremental) {
             // Filter: block the candidate; Replan incremental: forbid the inputs in every state.
             if (failing.empty() ? block_in_search(p) : true) {
                 for (std::size_t k = before; k < nogoods_.size(); ++k)
@@ -315,7 +301,7 @@ private:
     }
 
     bool restarts_with_replan() const {
-        return strat_.has(strategy_kind::replan) && strat_.replan() != replan_mode::incremental;
+        return strat_.has(strategy_kind::replan) && strat_.mode != replan_mode::incremental;
     }
 
     void search(int makespan, solve_result& out) {
@@ -342,7 +328,7 @@ private:
                 if (outcome_ == outcome::done) return;
                 if (outcome_ == outcome::block_between_solves) {
                     block(pending_);
-                } else if (strat_.replan() == replan_mode::batch && ++refuted_in_batch < opt_.batch) {
+                } else if (strat_.mode == replan_mode::batch && ++refuted_in_batch < opt_.batch) {
                     block(pending_);  // collect more refutations before restarting
                 } else {
                     refuted_in_batch = 0;
@@ -365,13 +351,13 @@ private:
         }
         if (propagator_)
             for (std::size_t k = 0; k < stats_.checks.size(); ++k)
-                if (strat_.kind(k) == strategy_kind::interleaved) stats_.checks[k].nogoods += propagator_->nogoods(k);
+                if (strat_.kinds[k] == strategy_kind::interleaved) stats_.checks[k].nogoods += propagator_->nogoods(k);
         out.stats = std::move(stats_);
     }
 
     const typename D::instance* in_;
     const model::ground_problem* g_;
-    Strategies strat_;
+    strategy_table strat_;
     solve_options opt_;
     clock::time_point start_;
     statistics stats_;
@@ -384,7 +370,7 @@ private:
     int states_ = 0, horizon_ = 0;
     sat::lit activation_ = sat::no_lit;
     std::vector<plan>* plans_ = nullptr;
-    std::vector<plan> found_;
+    std::vector<plan> found_, filtered_;  // blocks a restart must keep: feasible plans, Filter's refutations
     plan pending_;
     outcome outcome_ = outcome::none;
     std::vector<nogood> nogoods_;
