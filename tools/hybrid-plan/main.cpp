@@ -3,16 +3,19 @@
 // Plans an instance file of the legged or the manipulation domain (its `domain`
 // field says which) with a strategy per low-level check and prints one JSON
 // object with the statistics of DESIGN.md. Exit codes: 0 the run completed,
-// 1 bad input or usage, 3 the time limit stopped the run.
+// 1 bad input or usage, 3 the time limit stopped the run, 4 the memory limit,
+// 130 SIGINT (run_guard.hpp).
 #include <charconv>
 #include <cmath>
 #include <iostream>
+#include <new>
 #include <set>
 #include <string>
 #include <string_view>
 
 #include "common/strict_json.hpp"
 #include "request.hpp"
+#include "run_guard.hpp"
 
 namespace {
 
@@ -37,6 +40,8 @@ and horizon.
   --max-plans N       the cap of --mode all (default 10000)
   --timeout S         wall seconds for the run (> 0); when reached, the JSON says
                       "timed_out": true and the exit code is 3
+  --memory-limit MB   the address space of the process; when exhausted, the partial
+                      statistics say "memory_out": true and the exit code is 4
   --incremental MAX   search the smallest makespan in 0..MAX, reported as horizon
                       (default: the instance's horizon)
   --print-plans       add "plan_list", the feasible plans in canonical form
@@ -49,7 +54,9 @@ and horizon.
   --help              this text
 
 Exit code: 0 the run completed (with plans or without), 1 bad input or usage,
-3 the time limit stopped the run.
+3 the time limit stopped the run, 4 the memory limit, 130 SIGINT (the JSON then
+says "interrupted": true). A limit reached inside a check, a precomputation or
+the lowering prints the partial statistics ("partial": true).
 )";
 
 /// A message naming what is wrong, then exit code 1.
@@ -99,6 +106,9 @@ request parse_command_line(int argc, char** argv) {
             r.options.timeout = parse_number<double>(flag, text, "a positive number of seconds");
             if (!(r.options.timeout > 0) || !std::isfinite(r.options.timeout))
                 fail("--timeout expects a positive number of seconds, not '" + std::string(text) + "'");
+        } else if (flag == "--memory-limit") {
+            r.memory_limit_mb = parse_number<std::uint64_t>(flag, value(), "a positive number of megabytes");
+            if (r.memory_limit_mb == 0) fail("--memory-limit expects a positive number of megabytes, not 0");
         } else if (flag == "--incremental") {
             r.options.incremental_max = parse_number<int>(flag, value(), "a makespan (a non-negative integer)");
             if (r.options.incremental_max < 0)
@@ -140,7 +150,11 @@ std::string domain_of(const nlohmann::json& file, const std::string& path) {
 } // namespace
 
 int main(int argc, char** argv) {
-    const request r = parse_command_line(argc, argv);
+    request r = parse_command_line(argc, argv);
+    run_guard& guard = run_guard::instance();
+    guard.start(r.options.timeout, r.memory_limit_mb);
+    r.options.interrupt = guard.interrupt_flag();
+    r.options.on_plan = [&guard](const hybrid::plan&) { guard.plan_found(); };
     try {
         const nlohmann::json file = strict_json::read_file(r.instance_path);
         return domain_of(file, r.instance_path) == "legged" ? run_legged(file, r) : run_manipulation(file, r);
@@ -150,6 +164,10 @@ int main(int argc, char** argv) {
         std::cerr << "hybrid-plan: " << e.what() << '\n';
     } catch (const hybrid::check_error& e) {
         std::cerr << "hybrid-plan: " << e.what() << '\n';
+    } catch (const std::bad_alloc&) {
+        if (!guard.claim_report()) guard.wait_for_exit();
+        std::cerr << "hybrid-plan: out of memory" << (r.memory_limit_mb ? " (--memory-limit " + std::to_string(r.memory_limit_mb) + " MB)" : "") << '\n';
+        guard.report_partial("memory_out", exit_memory_out);
     }
     return exit_bad_input;
 }

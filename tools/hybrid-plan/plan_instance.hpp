@@ -14,6 +14,7 @@
 #include "json_output.hpp"
 #include "render/render.hpp"
 #include "request.hpp"
+#include "run_guard.hpp"
 
 namespace hybrid_plan {
 
@@ -33,15 +34,22 @@ void write_dimacs_file(const Planner& planner, const std::string& path, const hy
     {
         std::ofstream out(temporary, std::ios::binary);
         if (out) planner.write_dimacs(out, options);
-        if (!out.flush()) throw hybrid::input_error("--dimacs: cannot write '" + temporary + "'");
+        if (!out.flush()) {
+            std::remove(temporary.c_str());
+            throw hybrid::input_error("--dimacs: cannot write '" + temporary + "'");
+        }
     }
-    if (std::rename(temporary.c_str(), path.c_str()) != 0)
+    if (std::rename(temporary.c_str(), path.c_str()) != 0) {
+        std::remove(temporary.c_str());
         throw hybrid::input_error("--dimacs: cannot rename '" + temporary + "' to '" + path + "'");
+    }
 }
 
 template <class D> int plan_instance(const typename D::instance& in, const request& r) {
     const std::vector<std::string> checks = hybrid::check_names<D>();
     const std::vector<hybrid::strategy_choice> choices = hybrid::parse_strategy_spec(r.strategy, checks);
+    run_guard& guard = run_guard::instance();
+    guard.describe_run(in.name, normalised_spec(checks, choices), r.options.mode == hybrid::mode::first ? "first" : "all");
     return hybrid::with_planner<D>(choices, [&]<class P>(P*) {
         const P planner(in);
         if (r.dimacs_path) write_dimacs_file(planner, *r.dimacs_path, r.options);
@@ -64,13 +72,18 @@ template <class D> int plan_instance(const typename D::instance& in, const reque
         // Incrementally, the horizon is the smallest makespan with a plan: none without one.
         out["horizon"] = incremental && result.stats.plans == 0 ? json_object() : json_object(result.stats.horizon);
         write_statistics(out, result.stats);
+        // An interrupt stops the search like the time limit does; the report tells them apart.
+        const bool interrupted = guard.interrupted();
+        if (interrupted) out["timed_out"] = false;
+        out["interrupted"] = interrupted;
         if (r.print_plans) {
             json_object plans = json_object::array();
             for (const auto& p : result.plans) plans.push_back(hybrid::canonical(planner.problem(), p));
             out["plan_list"] = std::move(plans);
         }
+        if (!guard.claim_report()) guard.wait_for_exit();
         std::cout << out.dump(2) << '\n';
-        return result.stats.timed_out ? exit_timed_out : exit_completed;
+        return interrupted ? exit_interrupted : result.stats.timed_out ? exit_timed_out : exit_completed;
     });
 }
 

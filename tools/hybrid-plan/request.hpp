@@ -13,6 +13,8 @@ namespace hybrid_plan {
 inline constexpr int exit_completed = 0;  ///< the run completed, with plans or without
 inline constexpr int exit_bad_input = 1;  ///< bad input or usage (message on stderr)
 inline constexpr int exit_timed_out = 3;  ///< the time limit stopped the run (JSON still printed)
+inline constexpr int exit_memory_out = 4; ///< --memory-limit stopped the run (partial JSON printed)
+inline constexpr int exit_interrupted = 130;  ///< SIGINT stopped the run (JSON printed), as shells count it
 
 struct request {
     std::string instance_path;
@@ -21,6 +23,7 @@ struct request {
     bool print_plans = false;
     std::optional<std::string> dimacs_path;   ///< --dimacs OUT
     std::optional<std::string> dump_check;    ///< --dump-check NAME
+    std::uint64_t memory_limit_mb = 0;        ///< --memory-limit MB, 0 = none
     std::optional<std::string> render_path;   ///< --render FILE.html|FILE.svg: draw the first plan found
 };
 
