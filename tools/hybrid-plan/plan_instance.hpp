@@ -33,7 +33,13 @@ void write_dimacs_file(const Planner& planner, const std::string& path, const hy
     const std::string temporary = path + ".tmp";
     {
         std::ofstream out(temporary, std::ios::binary);
-        if (out) planner.write_dimacs(out, options);
+        try {
+            if (out) planner.write_dimacs(out, options);
+        } catch (...) {  // e.g. Pre refused: no CNF, and no temporary left behind
+            out.close();
+            std::remove(temporary.c_str());
+            throw;
+        }
         if (!out.flush()) {
             std::remove(temporary.c_str());
             throw hybrid::input_error("--dimacs: cannot write '" + temporary + "'");
