@@ -7,3 +7,9 @@ hybrid_add_test(reliability_planning_differential_manipulation planning_differen
 set_tests_properties(reliability_planning_differential_legged PROPERTIES LABELS slow)
 hybrid_add_test(reliability_check_faults check_faults.cpp)
 hybrid_add_test(reliability_inconsistent_check_debug inconsistent_check_debug.cpp)
+if(TARGET hybrid-plan)
+  hybrid_add_test(reliability_cli_limits cli_limits.cpp)
+  target_compile_definitions(reliability_cli_limits PRIVATE HYBRID_PLAN_TOOL="$<TARGET_FILE:hybrid-plan>")
+  add_dependencies(reliability_cli_limits hybrid-plan)
+  set_tests_properties(reliability_cli_limits PROPERTIES LABELS slow)  # real time limits, seconds each
+endif()
