@@ -13,3 +13,4 @@ if(TARGET hybrid-plan)
   add_dependencies(reliability_cli_limits hybrid-plan)
   set_tests_properties(reliability_cli_limits PROPERTIES LABELS slow)  # real time limits, seconds each
 endif()
+hybrid_add_test(reliability_error_messages error_messages.cpp)
