@@ -19,3 +19,6 @@ foreach(page ${hybrid_doc_pages})
   target_include_directories(docs_${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tools)
   add_test(NAME docs.${name} COMMAND docs_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
+
+# Quoted code (`// fragment of PATH` blocks) stays equal to its source file.
+add_test(NAME docs.fragments COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_fragments.cmake)
