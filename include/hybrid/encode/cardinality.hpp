@@ -54,6 +54,10 @@ sat::lit conjunction(S& s, std::span<const sat::lit> x, std::vector<sat::lit>& s
     s.add_clause(scratch);
     return f;
 }
+template <clause_sink S> sat::lit conjunction(S& s, std::span<const sat::lit> x) {
+    std::vector<sat::lit> scratch;
+    return conjunction(s, x, scratch);
+}
 
 /// Rows of "at least j of x_0..x_i", grown on demand (used to block plans that
 /// add actions to a step). Row 1 is the ladder without at-most-one.
