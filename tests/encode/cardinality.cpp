@@ -18,7 +18,7 @@ namespace {
 std::vector<std::vector<sat::lbool>> models(const clause_buffer& buf, int k, std::uint32_t inputs) {
     sat::solver<> s;
     s.reserve_vars(buf.num_vars);
-    for (const auto& c : buf.clauses) s.add_clause(c);
+    for (std::size_t i = 0; i < buf.size(); ++i) s.add_clause(buf.clause(i));
     for (int i = 0; i < k; ++i) s.add_clause({lit::make(i, !(inputs >> i & 1u))});
     std::vector<std::vector<sat::lbool>> out;
     s.enumerate({}, 3, [&](const sat::solver<>& m) {
