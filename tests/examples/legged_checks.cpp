@@ -6,9 +6,9 @@
 
 #include "truth_table.hpp"
 
-using legged::balance;
+using legged::balanced;
 using legged::cell;
-using legged::leg_reach;
+using legged::leg_in_reach;
 
 TEST_CASE("L_leg equals the reference table on 10x10", "[examples][legged]") {
     const auto rows = read_truth_table("leg_10x10.txt");
