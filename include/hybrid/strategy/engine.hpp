@@ -74,7 +74,11 @@ public:
     /// The formula at a makespan with Pre's constraints and the goal (for --dimacs).
     encode::clause_buffer formula(int n) {
         encode::clause_buffer buf;
-        prepare_pre();
+        try {
+            prepare_pre();
+        } catch (const limit_reached&) {
+            throw usage_error("the time limit ran out while Pre's checks were precomputed for the formula");
+        }
         encode::encoder enc(*g_);
         for (int t = 0; t <= n; ++t) {
             enc.extend_to(buf, t);
