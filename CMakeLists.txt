@@ -53,6 +53,11 @@ target_compile_options(hybrid_dev INTERFACE -Wall -Wextra -Wpedantic)
 if(HYBRID_WERROR)
   target_compile_options(hybrid_dev INTERFACE -Werror)
 endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 reports false positives inside libstdc++'s std::string operations at -O2
+  # (GCC bugs 105329 and 105651); the warnings say nothing about this code.
+  target_compile_options(hybrid_dev INTERFACE -Wno-restrict -Wno-stringop-overflow)
+endif()
 if(HYBRID_SANITIZE)
   target_compile_options(hybrid_dev INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   target_link_options(hybrid_dev INTERFACE -fsanitize=address,undefined)
