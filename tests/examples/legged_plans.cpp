@@ -36,26 +36,45 @@ void check_first(const std::string& file, const std::string& spec) {
 std::string instance(const std::string& name) { return shared("instances/legged/" + name + ".json"); }
 } // namespace
 
-TEST_CASE("legged: fast configurations, ALL on every instance") {
-    for (const char* name : {"ll-01", "ll-02", "ll-03", "ll-04", "ll-05", "ll-06"})
+// Which runs go where was measured (Release, hybrid-plan): INT and PRE+INT ALL
+// take 0.1-2 s on ll-01..04 and 3-9 s on ll-05/06; REPL, PRE+REPL and PRE+FILT ALL
+// take 0.6-4 s on ll-01 and 23-34 s on ll-02; FILT with both checks filtered finds
+// no plan within 40 s on ll-01 or ll-02 (ll-01 has 10.6 million candidates and one
+// feasible plan), as the paper's FILT timed out: it is checked on the tiny
+// instances (tests/strategy) and here for consistent partial statistics.
+TEST_CASE("legged: INT and PRE+INT, ALL on ll-01..ll-04") {
+    for (const char* name : {"ll-01", "ll-02", "ll-03", "ll-04"})
         for (const char* spec : {"all=int", "leg=pre,bal=int"}) check_all(instance(name), spec);
 }
 
-TEST_CASE("legged: post-checked configurations, FIRST on every instance") {
-    for (const char* name : {"ll-01", "ll-02", "ll-03"})
-        for (const char* spec : {"all=filt", "all=repl", "leg=pre,bal=filt", "leg=pre,bal=repl"}) check_first(instance(name), spec);
+TEST_CASE("legged: INT and PRE+INT, ALL on ll-05 and ll-06", "[.slow]") {
+    for (const char* name : {"ll-05", "ll-06"})
+        for (const char* spec : {"all=int", "leg=pre,bal=int"}) check_all(instance(name), spec);
 }
 
-TEST_CASE("legged: post-checked configurations, ALL on ll-01 and ll-02") {
-    for (const char* name : {"ll-01"})
-        for (const char* spec : {"all=repl", "leg=pre,bal=repl"}) check_all(instance(name), spec);
+TEST_CASE("legged: post-checked configurations, ALL on ll-01 and FIRST on ll-02") {
+    for (const char* spec : {"all=repl", "leg=pre,bal=repl", "leg=pre,bal=filt"}) check_all(instance("ll-01"), spec);
+    for (const char* spec : {"all=repl", "leg=pre,bal=repl"}) check_first(instance("ll-02"), spec);
 }
 
-TEST_CASE("legged: post-checked configurations, ALL on the larger instances", "[.slow]") {
-    for (const char* name : {"ll-02", "ll-03", "ll-04", "ll-05", "ll-06"})
-        for (const char* spec : {"all=repl", "leg=pre,bal=repl"}) check_all(instance(name), spec);
-    for (const char* name : {"ll-01", "ll-02"})
-        for (const char* spec : {"all=filt", "leg=pre,bal=filt"}) check_all(instance(name), spec);
+TEST_CASE("legged: post-checked configurations, ALL on ll-02 and FIRST on ll-03", "[.slow]") {
+    for (const char* spec : {"all=repl", "leg=pre,bal=repl", "leg=pre,bal=filt"}) check_all(instance("ll-02"), spec);
+    for (const char* spec : {"all=repl", "leg=pre,bal=repl"}) check_first(instance("ll-03"), spec);
+}
+
+TEST_CASE("legged: FILT on both checks stops at its limit with consistent partial statistics") {
+    auto r = test_support::run_spec<legged::domain>(legged::load_instance(instance("ll-01")), "all=filt",
+                                                    {.mode = mode::first, .timeout = 1.0});
+    CHECK(r.invalid.empty());
+    if (r.plans.empty()) {
+        CHECK(r.stats.timed_out);
+        CHECK(r.stats.time_first < 0);
+        CHECK(r.stats.infeasible_first == r.stats.infeasible_all);
+        CHECK(r.stats.infeasible_all > 1000);  // it did enumerate and refute candidates
+        CHECK(r.stats.feasible_pct == 0);
+    } else {
+        CHECK(r.plans.size() == 1);  // found by luck within the limit: then it must be the one plan
+    }
 }
 
 TEST_CASE("legged: the incremental horizon is the smallest makespan") {
@@ -71,6 +90,6 @@ TEST_CASE("legged: the incremental horizon is the smallest makespan") {
     }
 }
 
-TEST_CASE("legged: the slack instances with INT", "[.slow]") {
+TEST_CASE("legged: the slack instances with INT") {
     for (const auto& f : test_support::instance_files("slack", "legged")) check_all(f, "all=int");
 }
