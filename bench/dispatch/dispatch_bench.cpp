@@ -58,13 +58,18 @@ int main(int argc, char** argv) {
     const int reps = argc > 2 ? std::stoi(argv[2]) : 5;
     std::cout << "| instance | strategy | plans (compile-time) | plans (virtual) | compile-time s | virtual s | ratio |\n"
               << "|---|---|---|---|---|---|---|\n";
-    for (std::string i : {"ll-02", "ll-03"}) {
+    // Runs that finish ALL within seconds (FILT and REPL on the legged instances do not).
+    for (std::string i : {"ll-01", "ll-02", "ll-04"}) {
         auto in = legged::load_instance(shared + "/instances/legged/" + i + ".json");
-        for (std::string spec : {"all=int", "leg=pre,bal=int", "leg=pre,bal=filt", "leg=pre,bal=repl"})
-            compare<legged::domain>(in, i, spec, reps);
+        for (std::string spec : {"all=int", "leg=pre,bal=int", "all=repl-inc"}) compare<legged::domain>(in, i, spec, reps);
+    }
+    {
+        auto in = legged::load_instance(shared + "/instances/legged/ll-01.json");
+        for (std::string spec : {"leg=pre,bal=filt", "leg=pre,bal=repl"}) compare<legged::domain>(in, "ll-01", spec, reps);
     }
     for (std::string i : {"rm-01", "rm-02"}) {
         auto in = manipulation::load_instance(shared + "/instances/manipulation/" + i + ".json");
-        for (std::string spec : {"all=int", "all=pre", "all=filt", "all=repl"}) compare<manipulation::domain>(in, i, spec, reps);
+        for (std::string spec : {"all=int", "all=pre", "all=repl"}) compare<manipulation::domain>(in, i, spec, reps);
+        if (i == "rm-02") compare<manipulation::domain>(in, i, "all=filt", reps);  // rm-01: FILT finds no plan in minutes
     }
 }

@@ -9,29 +9,18 @@
 
 #include "legged/domain.hpp"
 #include "legged/load.hpp"
-#include "support/planning.hpp"
+#include "support/expected_plans.hpp"
 
 using namespace hybrid;
 using test_support::expected;
 using test_support::shared;
 
 namespace {
-/// Checks ALL with `spec` on `file`: the count of expected.json (10000 when capped), valid plans.
 void check_all(const std::string& file, const std::string& spec) {
-    CAPTURE(file, spec);
-    auto ref = expected(file);
-    auto r = test_support::run_spec<legged::domain>(legged::load_instance(file), spec, {.mode = mode::all, .max_plans = 10000});
-    CHECK_FALSE(r.stats.timed_out);
-    CHECK(r.plans.size() == (ref.at("capped").get<bool>() ? 10000 : ref.at("plans").get<std::uint64_t>()));
-    CHECK(r.plan_set().size() == r.plans.size());
-    CHECK(r.invalid.empty());
-    CHECK(r.stats.horizon == ref.at("horizon").get<int>());
+    test_support::check_all<legged::domain>(&legged::load_instance, file, spec);
 }
 void check_first(const std::string& file, const std::string& spec) {
-    CAPTURE(file, spec);
-    auto r = test_support::run_spec<legged::domain>(legged::load_instance(file), spec, {.mode = mode::first});
-    CHECK(r.plans.size() == 1);
-    CHECK(r.invalid.empty());
+    test_support::check_first<legged::domain>(&legged::load_instance, file, spec);
 }
 std::string instance(const std::string& name) { return shared("instances/legged/" + name + ".json"); }
 } // namespace
