@@ -44,8 +44,6 @@ template <class... T, class P>
     requires(!std::is_void_v<P>)
 struct append<list<T...>, P> { using type = list<T..., P>; };
 
-template <class A, class B> struct same_replan_modes : std::true_type {};
-
 template <class... P> constexpr bool replan_modes_agree() {
     bool seen = false, ok = true;
     replan_mode m{};

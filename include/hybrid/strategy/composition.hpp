@@ -47,14 +47,6 @@ template <class D, class... P> struct composition {
         return k;
     }();
 
-    static constexpr bool any(strategy_kind s) {
-        for (auto k : kinds)
-            if (k == s) return true;
-        return false;
-    }
-    static constexpr bool any_interleaved = any(strategy_kind::interleaved);
-    static constexpr bool any_post_check = any(strategy_kind::filter) || any(strategy_kind::replan);
-
     static constexpr replan_mode mode = [] {
         replan_mode m = replan_mode::restart;
         [[maybe_unused]] auto take = []<class Q>(replan_mode& out, Q*) {
