@@ -152,6 +152,7 @@ private:
         propagator_ = std::make_unique<propagator_type>(*g_, cache_, std::move(interleaved), std::move(lookahead));
         propagator_->on_total_assignment([this] { return consider_total_assignment(); });
         solver_ = std::make_unique<solver_type>(*propagator_);
+        solver_->settings() = opt_.sat;
         encoder_ = std::make_unique<encode::encoder>(*g_);
         states_ = 0;
         goal_added_ = false;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "../model/plan.hpp"
+#include "../sat/config.hpp"
 #include "../stats.hpp"
 
 namespace hybrid {
@@ -32,6 +33,8 @@ struct solve_options {
     std::uint64_t pre_limit = std::uint64_t{1} << 24;  ///< the largest input space Pre accepts
     bool keep_plans = true;                   ///< keep the plans in the result (not only their count)
     const std::atomic<bool>* interrupt = nullptr;       ///< set it to stop the run (partial statistics)
+    /// The SAT search's knobs (seed, restarts, phase); its limits are set from the fields above.
+    sat::config sat = {};
     std::function<void(const plan&)> on_plan = {};         ///< called on each feasible plan
     /// Called on each infeasible candidate with the failures found (Filter stops at the first).
     std::function<void(const plan&, const std::vector<refutation>&)> on_refuted = {};
