@@ -51,6 +51,21 @@ TEST_CASE("shards merged give the runs of the whole sweep") {
     REQUIRE(a.size() == 3 * 3 * 2);
     CHECK(a == b);
     CHECK(WEXITSTATUS(run("merge --out " + merged + "-twice " + s0 + " " + s0)) == 1);  // a run twice
+    CHECK(WEXITSTATUS(run("merge --out " + merged + "-missing " + s0 + " " + s2)) == 1);  // shard 1 missing
+    CHECK(!std::filesystem::exists(merged + "-missing/runs.jsonl"));
+    REQUIRE(run("merge --partial --out " + merged + "-partial " + s0 + " " + s2) == 0);
+    CHECK(runs(merged + "-partial").size() == 12);
+    const auto other = scratch("other");  // the same instances and shard, another limit: another sweep
+    REQUIRE(run(common + "--max-plans 3 --shard 1/3 --out " + other) == 0);
+    CHECK(WEXITSTATUS(run("merge --out " + merged + "-mixed " + s0 + " " + other + " " + s2)) == 1);
+    CHECK(WEXITSTATUS(run("merge --partial --out " + merged + "-mixed " + s0 + " " + other + " " + s2)) == 1);
+    REQUIRE(run(common + "--shard 1/3 --dry-run > " + other + "/plan.json") == 0);  // the identity without running
+    std::ifstream plan(other + "/plan.json");
+    const auto identity = nlohmann::json::parse(plan);
+    std::ifstream manifest(s1 + "/shard.json");
+    CHECK(identity["sweep"] == nlohmann::json::parse(manifest)["sweep"]);
+    CHECK(identity["runs"] == 18);
+    CHECK(identity["shard_runs"] == 6);
     std::ifstream t(merged + "/tables.md");
     std::string tables((std::istreambuf_iterator<char>(t)), {});
     CHECK(tables.find("| PRE+INT |") != std::string::npos);

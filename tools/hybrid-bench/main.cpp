@@ -1,13 +1,14 @@
 // hybrid-bench --instances PATH --domain legged|manipulation [--configs LIST]
 //              [--timeout S] [--max-plans N] [--memory-limit MB] [--jobs J]
-//              [--shard I/N] --out DIR
-// hybrid-bench merge --out DIR SHARD_DIR...
+//              [--shard I/N] [--dry-run] --out DIR
+// hybrid-bench merge [--partial] --out DIR SHARD_DIR...
 //
 // Runs each configuration on each instance (PATH: a .json file or a folder of
 // them; repeatable) for FIRST and ALL, each run in a child process of its own,
 // and writes into DIR: runs.jsonl, runs.csv, tables.md (the paper's Tables I
 // and II) and plots (PNG and SVG, through gnuplot). `merge` combines the
-// outputs of shards (--shard I/N) into the tables of the whole sweep.
+// outputs of shards (--shard I/N) into the tables of the whole sweep; each
+// output folder's shard.json names its sweep and shard (shard_manifest.hpp).
 // Progress goes to stderr. Bad input: a message on stderr, exit code 1.
 #include <algorithm>
 #include <charconv>
@@ -19,6 +20,7 @@
 
 #include <hybrid/bench/output.hpp>
 
+#include "hybrid-bench/shard_manifest.hpp"
 #include "hybrid-bench/sweep_request.hpp"
 
 namespace {
@@ -33,8 +35,8 @@ std::string join(const std::vector<std::string>& v) {
 
 void print_usage(std::ostream& out) {
     out << "usage: hybrid-bench --instances PATH --domain legged|manipulation [--configs LIST] [--timeout S]\n"
-           "                    [--max-plans N] [--memory-limit MB] [--jobs J] [--shard I/N] --out DIR\n"
-           "       hybrid-bench merge --out DIR SHARD_DIR...\n\n"
+           "                    [--max-plans N] [--memory-limit MB] [--jobs J] [--shard I/N] [--dry-run] --out DIR\n"
+           "       hybrid-bench merge [--partial] --out DIR SHARD_DIR...\n\n"
            "  --instances PATH   an instance file, or a folder whose *.json files are instances (repeatable)\n"
            "  --configs LIST     comma-separated configuration labels (default: all of the domain)\n"
            "  --timeout S        seconds per run (default 60; 0: none)\n"
@@ -42,7 +44,9 @@ void print_usage(std::ostream& out) {
            "  --memory-limit MB  address-space limit per run (default: none); a run over it is a memory-out\n"
            "  --jobs J           runs at once (default 1: runs then do not compete for cores and memory\n"
            "                     bandwidth, so their times are comparable; more is faster but noisier)\n"
-           "  --shard I/N        only runs I, I+N, I+2N, ... (0 <= I < N), for job arrays; see merge\n\n"
+           "  --shard I/N        only runs I, I+N, I+2N, ... (0 <= I < N), for job arrays; see merge\n"
+           "  --dry-run          print the sweep's identity and run counts as JSON, run nothing\n"
+           "  merge --partial    merge the shards that are there; without it a missing shard is an error\n\n"
            "configurations (legged):       "
         << join(hybrid_bench::legged_configs()) << "\nconfigurations (manipulation): " << join(hybrid_bench::manipulation_configs())
         << "\n";
@@ -89,29 +93,33 @@ void write(const std::vector<hybrid::bench::run_record>& records, const std::str
 int merge(int argc, char** argv) {
     std::string out;
     std::vector<std::string> shards;
+    bool partial = false;
     for (int i = 2; i < argc; ++i) {
         std::string_view a = argv[i];
         if (a == "--out" && i + 1 < argc) out = argv[++i];
+        else if (a == "--partial") partial = true;
         else if (a.starts_with("--")) throw usage_error("merge: unknown option " + std::string(a));
         else shards.emplace_back(a);
     }
     if (out.empty() || shards.empty()) throw usage_error("merge: needs --out DIR and at least one SHARD_DIR");
-    std::vector<std::vector<hybrid::bench::run_record>> parts;
-    for (const auto& dir : shards) parts.push_back(hybrid::bench::read_runs(dir));
-    const auto records = hybrid::bench::merge_runs(parts);
-    write(records, out);
+    write(hybrid_bench::merge_shards(shards, partial, std::cerr), out);
     return 0;
 }
 
 int run(int argc, char** argv) {
     hybrid_bench::sweep_request request;
     std::string domain, out;
+    bool dry_run = false;
     request.options.progress = &std::cerr;
     for (int i = 1; i < argc; ++i) {
         std::string_view a = argv[i];
         if (a == "--help" || a == "-h") {
             print_usage(std::cout);
             return 0;
+        }
+        if (a == "--dry-run") {
+            dry_run = true;
+            continue;
         }
         if (i + 1 >= argc) throw usage_error(std::string(a) + ": unknown option, or its value is missing");
         std::string_view v = argv[++i];
@@ -133,12 +141,26 @@ int run(int argc, char** argv) {
         else throw usage_error("unknown option " + std::string(a));
     }
     if (request.instance_paths.empty()) throw usage_error("--instances PATH is required");
-    if (out.empty()) throw usage_error("--out DIR is required");
-    std::vector<hybrid::bench::run_record> records;
-    if (domain == "legged") records = hybrid_bench::sweep_legged(request);
-    else if (domain == "manipulation") records = hybrid_bench::sweep_manipulation(request);
-    else throw usage_error("--domain: '" + domain + "' is not legged or manipulation");
+    if (out.empty() && !dry_run) throw usage_error("--out DIR is required");
+    if (domain != "legged" && domain != "manipulation")
+        throw usage_error("--domain: '" + domain + "' is not legged or manipulation");
+    const bool legged = domain == "legged";
+    auto labels = request.configs;
+    if (labels.empty()) labels = legged ? hybrid_bench::legged_configs() : hybrid_bench::manipulation_configs();
+    const hybrid_bench::shard_manifest manifest{
+        hybrid_bench::identify_sweep(domain, request.instance_paths, labels, request.options), request.options.shard_index,
+        request.options.shard_count, 0};
+    if (dry_run) {
+        const auto runs = hybrid::bench::plan_runs(request.instance_paths.size(), labels.size(), request.options).size();
+        std::cout << "{\"sweep\":\"" << manifest.sweep.id << "\",\"runs\":" << manifest.sweep.runs
+                  << ",\"shard_runs\":" << runs << "}\n";
+        return 0;
+    }
+    const auto records = legged ? hybrid_bench::sweep_legged(request) : hybrid_bench::sweep_manipulation(request);
     write(records, out);
+    auto done = manifest;
+    done.shard_runs = records.size();
+    hybrid_bench::write_manifest(out, done);  // last: the mark of a finished shard
     return 0;
 }
 
