@@ -2,6 +2,9 @@
 # Installs the Debian packages that building, testing and benchmarking hybrid need.
 # Checks first with dpkg-query, so a machine that has everything is left untouched
 # (no apt-get update, no root needed).
+#   scripts/deps.sh          what the build and its tests need
+#   scripts/deps.sh slurm    a one-node Slurm cluster for the test of scripts/slurm/
+#                            (tests/slurm/; it skips where these are missing)
 set -euo pipefail
 
 packages=(
@@ -13,6 +16,11 @@ packages=(
   clang libclang-rt-14-dev       # second compiler; sanitizer and fuzzer runtimes
   doxygen chromium               # API reference; browser test of the plan viewer
 )
+case ${1:-} in
+  '') ;;
+  slurm) packages=(slurm-wlm munge) ;;
+  *) echo "deps: unknown package group '$1' (known: slurm)" >&2; exit 1 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,7 @@
+# The benchmark on a one-node Slurm cluster started by the test (sweep.sh); it
+# skips, with the reason, where slurm-wlm and munge are not installed or cannot run.
+if(TARGET hybrid-bench)
+  add_test(NAME slurm_sweep
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh $<TARGET_FILE:hybrid-bench> ${HYBRID_SHARED_DIR}/instances/tiny)
+  set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600)
+endif()
