@@ -95,7 +95,7 @@ limits=(--cpus-per-task="$jobs")
 if awk -v t="$timeout" 'BEGIN { exit !(t > 0) }'; then
   seconds=$(awk -v r="$per_shard" -v j="$jobs" -v t="$timeout" \
     'BEGIN { waves = int((r + j - 1) / j); s = (waves * (t * 1.1 + 2) + 120) * 1.1; printf "%d", s + 0.999 }')
-  limits+=(--time="$((seconds / 3600)):$(((seconds / 60) % 60)):$((seconds % 60))")
+  limits+=(--time="$(printf '%d:%02d:%02d' $((seconds / 3600)) $(((seconds / 60) % 60)) $((seconds % 60)))")
 else
   echo "submit.sh: --timeout 0 (no limit per run): the tasks get the partition's default time limit" >&2
 fi
