@@ -24,11 +24,29 @@ target_include_directories(hybrid INTERFACE
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(hybrid INTERFACE Boost::headers Eigen3::Eigen)
 
+# The tool side (hybrid::tools, optional): the benchmark sweep in child processes,
+# its tables and plots, peak memory. POSIX and nlohmann/json; never needed by a planner.
+find_package(nlohmann_json 3 QUIET)
+if(nlohmann_json_FOUND)
+  add_library(hybrid_tools INTERFACE)
+  add_library(hybrid::tools ALIAS hybrid_tools)
+  set_target_properties(hybrid_tools PROPERTIES EXPORT_NAME tools)
+  target_include_directories(hybrid_tools INTERFACE
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/tools/lib>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(hybrid_tools INTERFACE hybrid::hybrid nlohmann_json::nlohmann_json)
+endif()
+
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
-install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS hybrid EXPORT hybridTargets)
-install(EXPORT hybridTargets NAMESPACE hybrid:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybrid)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT library)
+install(TARGETS hybrid EXPORT hybridTargets COMPONENT library)
+install(EXPORT hybridTargets NAMESPACE hybrid:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybrid COMPONENT library)
+if(TARGET hybrid_tools)  # find_package(hybrid COMPONENTS tools)
+  install(DIRECTORY tools/lib/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT tools)
+  install(TARGETS hybrid_tools EXPORT hybridToolsTargets COMPONENT tools)
+  install(EXPORT hybridToolsTargets NAMESPACE hybrid:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybrid COMPONENT tools)
+endif()
 configure_package_config_file(cmake/hybridConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/hybridConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybrid)
@@ -36,7 +54,7 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/hybridConfigVersion
   COMPATIBILITY SameMajorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/hybridConfig.cmake
               ${CMAKE_CURRENT_BINARY_DIR}/hybridConfigVersion.cmake
-        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybrid)
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybrid COMPONENT library)
 
 if(NOT HYBRID_MAIN_PROJECT)
   return()

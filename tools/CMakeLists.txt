@@ -1,7 +1,7 @@
 # hybrid_add_tool(NAME source...) — a command-line tool built from the library.
 function(hybrid_add_tool name)
   add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE hybrid_dev nlohmann_json::nlohmann_json)
+  target_link_libraries(${name} PRIVATE hybrid_dev hybrid::tools)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tools)
 endfunction()
 

@@ -4,8 +4,6 @@
 #include <string>
 #include <vector>
 
-#include <sys/resource.h>
-
 namespace hybrid {
 
 struct check_statistics {
@@ -27,7 +25,7 @@ struct statistics {
     std::uint64_t infeasible_all = 0;    ///< infeasible candidates in the whole run
     std::uint64_t plans = 0;             ///< feasible plans found
     double feasible_pct = 0;             ///< plans / (plans + infeasible_all), in percent
-    double peak_rss_mb = 0;
+    double peak_rss_mb = 0;              ///< filled by the tools (a property of the process), 0 here
     bool timed_out = false;
     int horizon = -1;                    ///< makespan of the plans (the smallest one, incrementally)
     // search effort
@@ -35,13 +33,6 @@ struct statistics {
     std::uint64_t solves = 0, restarts = 0, decisions = 0, conflicts = 0, propagations = 0;
     std::uint64_t variables = 0, clauses = 0;
 };
-
-/// Peak resident set of this process, in MiB.
-inline double peak_rss_mb() {
-    rusage u{};
-    getrusage(RUSAGE_SELF, &u);
-    return static_cast<double>(u.ru_maxrss) / 1024.0;  // ru_maxrss is in KiB on Linux
-}
 
 inline const char* strategy_name(int kind) {
     static const char* names[] = {"none", "pre", "int", "filt", "repl"};

@@ -1,5 +1,6 @@
 hybrid_add_test(bench_label label.cpp)
 hybrid_add_test(bench_sweep sweep.cpp)
+target_link_libraries(bench_sweep PRIVATE hybrid::tools)
 if(TARGET hybrid-bench)
   hybrid_add_test(bench_tool tool.cpp)
   add_dependencies(bench_tool hybrid-bench)

@@ -1,4 +1,4 @@
-// bench/sweep.hpp, isolate.hpp, output.hpp: the sweep on the tiny legged
+// hybrid_tools/bench/sweep.hpp, isolate.hpp, output.hpp: the sweep on the tiny legged
 // instances agrees with the planners run in process; runs stopped by time or
 // memory are reported as such.
 #include <catch2/catch.hpp>
@@ -12,7 +12,7 @@
 #include <boost/hana/type.hpp>
 #include <nlohmann/json.hpp>
 
-#include <hybrid/bench/bench.hpp>
+#include <hybrid_tools/bench.hpp>
 #include <hybrid/plan.hpp>
 
 #include "legged/domain.hpp"

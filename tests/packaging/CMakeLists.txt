@@ -39,6 +39,24 @@ add_library(packaging_self_contained OBJECT EXCLUDE_FROM_ALL ${self_contained_so
 target_link_libraries(packaging_self_contained PRIVATE hybrid_dev)
 packaging_build_test(packaging_self_contained packaging_self_contained)
 
+# The tool side's headers (tools/lib/, the hybrid::tools target) are self-contained too.
+file(GLOB_RECURSE hybrid_tool_headers CONFIGURE_DEPENDS
+  RELATIVE ${PROJECT_SOURCE_DIR}/tools/lib ${PROJECT_SOURCE_DIR}/tools/lib/*.hpp)
+list(SORT hybrid_tool_headers)
+set(tool_self_contained_sources)
+foreach(header ${hybrid_tool_headers})
+  string(REGEX REPLACE "\\.hpp$" ".cpp" source "self_contained_tools/${header}")
+  file(CONFIGURE OUTPUT ${source} CONTENT "#include <${header}>\n#include <${header}>\n" @ONLY)
+  list(APPEND tool_self_contained_sources ${CMAKE_CURRENT_BINARY_DIR}/${source})
+endforeach()
+add_library(packaging_tools_self_contained OBJECT EXCLUDE_FROM_ALL ${tool_self_contained_sources})
+target_link_libraries(packaging_tools_self_contained PRIVATE hybrid_dev hybrid::tools)
+packaging_build_test(packaging_tools_self_contained packaging_tools_self_contained)
+
+# No header of the library includes a POSIX header (<unistd.h>, <sys/...>, ...).
+add_test(NAME packaging_no_posix_headers
+  COMMAND ${CMAKE_COMMAND} -DHEADER_DIR=${PROJECT_SOURCE_DIR}/include/hybrid -P ${CMAKE_CURRENT_SOURCE_DIR}/no_posix_headers.cmake)
+
 # Header-only / ODR: two translation units that include every public header (so the
 # umbrella headers too, as they appear), linked together. A non-inline function or
 # variable defined in a header fails the link with a multiple-definition error.
@@ -72,6 +90,7 @@ endforeach()
 # Installing reads the build tree, which the header tests may be regenerating.
 set_tests_properties(packaging_consumer_find_package PROPERTIES RESOURCE_LOCK hybrid_build_tree)
 
-set_tests_properties(packaging_self_contained packaging_odr_build packaging_odr
+set_tests_properties(packaging_self_contained packaging_tools_self_contained packaging_no_posix_headers
+  packaging_odr_build packaging_odr
   packaging_consumer_find_package packaging_consumer_add_subdirectory
   PROPERTIES LABELS packaging)

@@ -18,7 +18,7 @@
 #include <string_view>
 #include <vector>
 
-#include <hybrid/bench/output.hpp>
+#include <hybrid_tools/bench/output.hpp>
 
 #include "hybrid-bench/shard_manifest.hpp"
 #include "hybrid-bench/sweep_request.hpp"

@@ -19,8 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include <hybrid/bench/output.hpp>
-#include <hybrid/bench/sweep.hpp>
+#include <hybrid_tools/bench/output.hpp>
+#include <hybrid_tools/bench/sweep.hpp>
 #include <hybrid/error.hpp>
 
 namespace hybrid_bench {

@@ -5,8 +5,8 @@
 #include <string>
 #include <vector>
 
-#include <hybrid/bench/record.hpp>
-#include <hybrid/bench/sweep.hpp>
+#include <hybrid_tools/bench/record.hpp>
+#include <hybrid_tools/bench/sweep.hpp>
 
 namespace hybrid_bench {
 

@@ -10,6 +10,7 @@
 
 #include <hybrid/dispatch.hpp>
 #include <hybrid/plan.hpp>
+#include <hybrid_tools/peak_rss.hpp>
 
 #include "json_output.hpp"
 #include "render/render.hpp"
@@ -60,6 +61,7 @@ template <class D> int plan_instance(const typename D::instance& in, const reque
         const P planner(in);
         if (r.dimacs_path) write_dimacs_file(planner, *r.dimacs_path, r.options);
         hybrid::solve_result result = planner.solve(r.options);
+        result.stats.peak_rss_mb = hybrid::tools::peak_rss_mb();
         if (r.render_path) {
             if (result.plans.empty()) std::cerr << "hybrid-plan: --render: no feasible plan to draw\n";
             else hybrid::render::write_rendering(*r.render_path, in, planner.problem(), result.plans.front());

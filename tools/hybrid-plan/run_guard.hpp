@@ -19,7 +19,7 @@
 
 #include <sys/resource.h>
 
-#include <hybrid/stats.hpp>
+#include <hybrid_tools/peak_rss.hpp>
 
 #include "json_output.hpp"
 #include "request.hpp"
@@ -78,7 +78,7 @@ public:
         out["time_first"] = first < 0 ? json_object() : json_object(first);
         out["time_all"] = elapsed();
         out["plans"] = plans_.load();
-        out["peak_rss_mb"] = hybrid::peak_rss_mb();
+        out["peak_rss_mb"] = hybrid::tools::peak_rss_mb();
         out["timed_out"] = std::string(reason) == "timed_out";
         out["memory_out"] = std::string(reason) == "memory_out";
         out["interrupted"] = std::string(reason) == "interrupted";

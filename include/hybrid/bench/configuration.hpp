@@ -88,21 +88,4 @@ template <class D, class Types> std::vector<configuration<typename D::instance>>
     return out;
 }
 
-/// The configurations named in `labels` (all when it is empty), in the order named.
-template <class Instance>
-std::vector<configuration<Instance>> select(const std::vector<configuration<Instance>>& all, const std::vector<std::string>& labels) {
-    if (labels.empty()) return all;
-    std::vector<configuration<Instance>> out;
-    for (const auto& l : labels) {
-        auto it = std::find_if(all.begin(), all.end(), [&](const auto& c) { return c.label == l; });
-        if (it == all.end()) {
-            std::string known;
-            for (const auto& c : all) known += (known.empty() ? "" : ", ") + c.label;
-            throw usage_error("--configs: no configuration '" + l + "' (known: " + known + ")");
-        }
-        out.push_back(*it);
-    }
-    return out;
-}
-
 } // namespace hybrid::bench

@@ -349,7 +349,6 @@ private:
         stats_.time_all = elapsed();
         stats_.feasible_pct =
             stats_.plans + stats_.infeasible_all ? 100.0 * stats_.plans / (stats_.plans + stats_.infeasible_all) : 0;
-        stats_.peak_rss_mb = peak_rss_mb();
         if (solver_) {
             stats_.variables = static_cast<std::uint64_t>(solver_->num_vars());
             stats_.clauses = solver_->num_clauses();

@@ -1,12 +1,19 @@
 #pragma once
 // One benchmark run and its statistics, as a JSON line (runs.jsonl) and a CSV
-// row (runs.csv). The statistics fields keep the names of DESIGN.md.
+// row (runs.csv). The statistics fields keep the names of DESIGN.md; the
+// JSON is read back strictly (a missing or mistyped field is an error).
+#include <cstdint>
+#include <cstdio>
+#include <limits>
 #include <string>
+#include <type_traits>
 #include <vector>
 
-#include "../stats.hpp"
-#include "../strategy/options.hpp"
-#include "json.hpp"
+#include <nlohmann/json.hpp>
+
+#include <hybrid/error.hpp>
+#include <hybrid/stats.hpp>
+#include <hybrid/strategy/options.hpp>
 
 namespace hybrid::bench {
 
@@ -35,55 +42,95 @@ struct run_record {
     bool stopped() const { return status == run_status::timeout || status == run_status::memory_out; }
 };
 
+/// The JSON of the benchmark files: members in the order written.
+using json = nlohmann::ordered_json;
+
 /// The statistics as one JSON object (what a child sends to the parent).
-inline std::string to_json(const statistics& s) {
-    std::string checks = "[";
+inline json to_json(const statistics& s) {
+    json checks = json::array();
     for (const auto& c : s.checks)
-        checks += (checks.size() > 1 ? "," : "") + json_object()
-                                                       .add("name", c.name)
-                                                       .add("strategy", c.strategy)
-                                                       .add("count", c.count)
-                                                       .add("cache_hits", c.cache_hits)
-                                                       .add("seconds", c.seconds)
-                                                       .add("nogoods", c.nogoods)
-                                                       .str();
-    checks += "]";
-    return json_object()
-        .add("time_first", s.time_first)
-        .add("time_all", s.time_all)
-        .add("ll_time", s.ll_time)
-        .add("ll_count", s.ll_count)
-        .raw("checks", checks)
-        .add("infeasible_first", s.infeasible_first)
-        .add("infeasible_all", s.infeasible_all)
-        .add("plans", s.plans)
-        .add("feasible_pct", s.feasible_pct)
-        .add("peak_rss_mb", s.peak_rss_mb)
-        .add("timed_out", s.timed_out)
-        .add("horizon", s.horizon)
-        .add("encode_seconds", s.encode_seconds)
-        .add("precompute_seconds", s.precompute_seconds)
-        .add("solves", s.solves)
-        .add("restarts", s.restarts)
-        .add("decisions", s.decisions)
-        .add("conflicts", s.conflicts)
-        .add("propagations", s.propagations)
-        .add("variables", s.variables)
-        .add("clauses", s.clauses)
-        .str();
+        checks.push_back({{"name", c.name},
+                          {"strategy", c.strategy},
+                          {"count", c.count},
+                          {"cache_hits", c.cache_hits},
+                          {"seconds", c.seconds},
+                          {"nogoods", c.nogoods}});
+    return {{"time_first", s.time_first},
+            {"time_all", s.time_all},
+            {"ll_time", s.ll_time},
+            {"ll_count", s.ll_count},
+            {"checks", std::move(checks)},
+            {"infeasible_first", s.infeasible_first},
+            {"infeasible_all", s.infeasible_all},
+            {"plans", s.plans},
+            {"feasible_pct", s.feasible_pct},
+            {"peak_rss_mb", s.peak_rss_mb},
+            {"timed_out", s.timed_out},
+            {"horizon", s.horizon},
+            {"encode_seconds", s.encode_seconds},
+            {"precompute_seconds", s.precompute_seconds},
+            {"solves", s.solves},
+            {"restarts", s.restarts},
+            {"decisions", s.decisions},
+            {"conflicts", s.conflicts},
+            {"propagations", s.propagations},
+            {"variables", s.variables},
+            {"clauses", s.clauses}};
 }
 
-inline statistics statistics_from_json(const json_tree& t, const std::string& where) {
+/// Parses one line of JSON; `where` names it in the error.
+inline json parse_json(const std::string& line, const std::string& where) {
+    try {
+        return json::parse(line);
+    } catch (const json::parse_error& e) {
+        throw input_error(where + ": not JSON: " + e.what());
+    }
+}
+
+/// The field `key` of the object `j` as a T, strictly: a missing field, or one of
+/// another type, is an error naming it. A double written as null (not finite) is NaN.
+template <class T> T json_field(const json& j, const std::string& key, const std::string& where) {
+    if (!j.is_object()) throw input_error(where + ": expected a JSON object, got " + j.dump());
+    const auto it = j.find(key);
+    if (it == j.end()) throw input_error(where + ": field '" + key + "' is missing");
+    auto wrong = [&](const char* expected) {
+        return input_error(where + ": field '" + key + "' is not " + expected + ": " + it->dump());
+    };
+    if constexpr (std::is_same_v<T, std::string>) {
+        if (!it->is_string()) throw wrong("a string");
+        return it->template get<std::string>();
+    } else if constexpr (std::is_same_v<T, bool>) {
+        if (!it->is_boolean()) throw wrong("a boolean");
+        return it->template get<bool>();
+    } else if constexpr (std::is_floating_point_v<T>) {
+        if (it->is_null()) return std::numeric_limits<T>::quiet_NaN();
+        if (!it->is_number()) throw wrong("a number");
+        return it->template get<T>();
+    } else if constexpr (std::is_unsigned_v<T>) {
+        if (!it->is_number_unsigned()) throw wrong("a non-negative integer");
+        return it->template get<T>();
+    } else {
+        if (!it->is_number_integer()) throw wrong("an integer");
+        const auto x = it->template get<std::int64_t>();
+        if (x < std::numeric_limits<T>::min() || x > std::numeric_limits<T>::max()) throw wrong("in range");
+        return static_cast<T>(x);
+    }
+}
+
+inline statistics statistics_from_json(const json& t, const std::string& where) {
     statistics s;
     s.time_first = json_field<double>(t, "time_first", where);
     s.time_all = json_field<double>(t, "time_all", where);
     s.ll_time = json_field<double>(t, "ll_time", where);
     s.ll_count = json_field<std::uint64_t>(t, "ll_count", where);
-    if (auto checks = t.get_child_optional("checks"))
-        for (const auto& [key, c] : *checks)
+    if (t.contains("checks")) {
+        const json& checks = t["checks"];
+        if (!checks.is_array()) throw input_error(where + ": field 'checks' is not an array");
+        for (const auto& c : checks)
             s.checks.push_back({json_field<std::string>(c, "name", where), json_field<std::string>(c, "strategy", where),
                                 json_field<std::uint64_t>(c, "count", where), json_field<std::uint64_t>(c, "cache_hits", where),
                                 json_field<double>(c, "seconds", where), json_field<std::uint64_t>(c, "nogoods", where)});
+    }
     s.infeasible_first = json_field<std::uint64_t>(t, "infeasible_first", where);
     s.infeasible_all = json_field<std::uint64_t>(t, "infeasible_all", where);
     s.plans = json_field<std::uint64_t>(t, "plans", where);
@@ -104,26 +151,24 @@ inline statistics statistics_from_json(const json_tree& t, const std::string& wh
 }
 
 /// One line of runs.jsonl: the run's identity, then the statistics fields.
-inline std::string to_json(const run_record& r) {
-    std::string stats = to_json(r.stats);
-    json_object head;
-    head.add("run", r.run)
-        .add("instance", r.instance)
-        .add("domain", r.domain)
-        .add("config", r.config)
-        .add("strategy", r.strategy)
-        .add("mode", mode_name(r.mode))
-        .add("timeout", r.timeout)
-        .add("max_plans", r.max_plans)
-        .add("status", status_name(r.status));
-    if (r.status == run_status::error) head.add("error", r.error);
-    std::string line = head.str();
-    line.pop_back();  // splice the statistics fields into the same object
-    return line + "," + stats.substr(1);
+inline std::string to_json_line(const run_record& r) {
+    json line = {{"run", r.run},
+                 {"instance", r.instance},
+                 {"domain", r.domain},
+                 {"config", r.config},
+                 {"strategy", r.strategy},
+                 {"mode", mode_name(r.mode)},
+                 {"timeout", r.timeout},
+                 {"max_plans", r.max_plans},
+                 {"status", status_name(r.status)}};
+    if (r.status == run_status::error) line["error"] = r.error;
+    json stats = to_json(r.stats);
+    for (auto& [key, value] : stats.items()) line[key] = std::move(value);
+    return line.dump();
 }
 
-inline run_record record_from_json(const std::string& line, const std::string& where) {
-    const json_tree t = parse_json(line, where);
+inline run_record record_from_json(const std::string& text, const std::string& where) {
+    const json t = parse_json(text, where);
     run_record r;
     r.run = json_field<std::size_t>(t, "run", where);
     r.instance = json_field<std::string>(t, "instance", where);

@@ -8,6 +8,8 @@
 #include <cerrno>
 #include <chrono>
 #include <cstring>
+#include <stdexcept>
+#include <system_error>
 #include <functional>
 #include <new>
 #include <string>
@@ -20,7 +22,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "../error.hpp"
 
 namespace hybrid::bench {
 
@@ -64,12 +65,12 @@ public:
     /// Runs body() in a new child process; returns the id of the run.
     std::size_t start(const std::function<std::string()>& body, const child_limits& limits) {
         int fds[2];
-        if (::pipe2(fds, O_CLOEXEC) != 0) throw usage_error(std::string("child_pool: pipe: ") + std::strerror(errno));
+        if (::pipe2(fds, O_CLOEXEC) != 0) throw std::system_error(errno, std::generic_category(), "child_pool: pipe");
         pid_t pid = ::fork();
         if (pid < 0) {
             ::close(fds[0]);
             ::close(fds[1]);
-            throw usage_error(std::string("child_pool: fork: ") + std::strerror(errno));
+            throw std::system_error(errno, std::generic_category(), "child_pool: fork");
         }
         if (pid == 0) {
             ::close(fds[0]);
@@ -89,7 +90,7 @@ public:
 
     /// Blocks until some child ends (or is killed at its deadline) and returns it.
     child_outcome wait_any() {
-        if (running_.empty()) throw usage_error("child_pool::wait_any: no child is running");
+        if (running_.empty()) throw std::logic_error("child_pool::wait_any: no child is running");
         for (;;) {
             const auto now = clock::now();
             for (std::size_t i = 0; i < running_.size(); ++i)
@@ -104,7 +105,7 @@ public:
             if (soonest != clock::time_point::max())
                 wait_ms = static_cast<int>(std::chrono::ceil<std::chrono::milliseconds>(soonest - now).count());
             if (::poll(polls.data(), polls.size(), wait_ms) < 0 && errno != EINTR)
-                throw usage_error(std::string("child_pool: poll: ") + std::strerror(errno));
+                throw std::system_error(errno, std::generic_category(), "child_pool: poll");
             for (std::size_t i = 0; i < polls.size(); ++i)
                 if (polls[i].revents != 0) drain(running_[i]);
         }

@@ -4,6 +4,7 @@
 // optional memory limit. The run stops itself at its timeout with partial
 // statistics (solve_options::timeout); the parent kills it after a grace
 // period only if it does not.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <functional>
@@ -12,7 +13,9 @@
 #include <string>
 #include <vector>
 
-#include "configuration.hpp"
+#include <hybrid/bench/configuration.hpp>
+#include <hybrid/error.hpp>
+
 #include "isolate.hpp"
 #include "record.hpp"
 
@@ -43,6 +46,23 @@ template <class Loader> auto load_instances(const std::vector<std::string>& path
         std::string name = p.substr(slash == std::string::npos ? 0 : slash + 1);
         if (auto dot = name.rfind('.'); dot != std::string::npos && dot > 0) name.resize(dot);
         out.push_back({name, loader(p)});
+    }
+    return out;
+}
+
+/// The configurations named in `labels` (all when it is empty), in the order named.
+template <class Instance>
+std::vector<configuration<Instance>> select(const std::vector<configuration<Instance>>& all, const std::vector<std::string>& labels) {
+    if (labels.empty()) return all;
+    std::vector<configuration<Instance>> out;
+    for (const auto& l : labels) {
+        auto it = std::find_if(all.begin(), all.end(), [&](const auto& c) { return c.label == l; });
+        if (it == all.end()) {
+            std::string known;
+            for (const auto& c : all) known += (known.empty() ? "" : ", ") + c.label;
+            throw usage_error("--configs: no configuration '" + l + "' (known: " + known + ")");
+        }
+        out.push_back(*it);
     }
     return out;
 }
@@ -88,7 +108,7 @@ std::vector<run_record> sweep(const std::string& domain, const std::vector<confi
             const solve_options so{.mode = p.mode, .max_plans = opt.max_plans, .timeout = opt.timeout, .keep_plans = false};
             const auto& cfg = configs[p.config];
             const auto& in = instances[p.instance].instance;
-            in_flight[pool.start([&] { return to_json(cfg.run(in, so)); }, limits)] = p;
+            in_flight[pool.start([&] { return to_json(cfg.run(in, so)).dump(); }, limits)] = p;
         }
         child_outcome o = pool.wait_any();
         const planned_run p = in_flight.at(o.id);

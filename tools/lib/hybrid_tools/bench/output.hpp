@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include <hybrid/error.hpp>
+
 #include "plots.hpp"
 #include "record.hpp"
 #include "tables.hpp"
@@ -21,9 +23,9 @@ inline void write_atomically(const std::string& path, const std::string& text) {
         std::ofstream f(tmp, std::ios::binary);
         f << text;
         f.flush();
-        if (!f) throw usage_error("cannot write " + tmp);
+        if (!f) throw input_error("cannot write " + tmp);
     }
-    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw usage_error("cannot rename " + tmp + " to " + path);
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) throw input_error("cannot rename " + tmp + " to " + path);
 }
 
 /// Writes all outputs into dir (created if needed). Returns false if the plots could not be drawn.
@@ -31,7 +33,7 @@ inline bool write_outputs(const std::vector<run_record>& records, const std::str
     std::filesystem::create_directories(dir);
     std::string jsonl, csv = csv_header();
     for (const auto& r : records) {
-        jsonl += to_json(r) + "\n";
+        jsonl += to_json_line(r) + "\n";
         csv += csv_row(r);
     }
     write_atomically(dir + "/runs.jsonl", jsonl);

@@ -1,0 +1,23 @@
+# Fails if a header under include/hybrid/ includes a POSIX header itself: the library
+# is portable C++; processes, signals and rusage belong to the tools (tools/lib/).
+#   cmake -DHEADER_DIR=<include/hybrid> -P no_posix_headers.cmake
+cmake_minimum_required(VERSION 3.20)
+file(GLOB_RECURSE headers ${HEADER_DIR}/*.hpp ${HEADER_DIR}/*.h)
+list(LENGTH headers count)
+if(count EQUAL 0)
+  message(FATAL_ERROR "no headers under ${HEADER_DIR}")
+endif()
+set(offenders)
+foreach(header ${headers})
+  file(STRINGS ${header} lines REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"](unistd\\.h|sys/[^>\"]*|signal\\.h|fcntl\\.h|poll\\.h|pthread\\.h|dlfcn\\.h)[>\"]")
+  foreach(line ${lines})
+    file(RELATIVE_PATH rel ${HEADER_DIR} ${header})
+    string(STRIP "${line}" line)
+    list(APPEND offenders "${rel}: ${line}")
+  endforeach()
+endforeach()
+if(offenders)
+  string(REPLACE ";" "\n  " offenders "${offenders}")
+  message(FATAL_ERROR "POSIX headers included under include/hybrid/:\n  ${offenders}")
+endif()
+message(STATUS "${count} headers, none includes a POSIX header")
