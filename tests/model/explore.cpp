@@ -16,7 +16,7 @@ std::uint64_t count_by_subsets(const ground_problem& g, const state& s, int n,
     simulator sim(g);
     if (n == 0) return sim.goal_holds(s) ? 1 : 0;
     std::uint64_t total = 0;
-    for (std::uint32_t mask = 1; mask < (1u << g.num_actions); ++mask) {
+    for (std::uint32_t mask = 0; mask < (1u << g.num_actions); ++mask) {
         std::vector<std::int32_t> acts;
         for (std::int32_t a = 0; a < g.num_actions; ++a)
             if (mask >> a & 1u) acts.push_back(a);
@@ -52,7 +52,7 @@ TEST_CASE("explore: valid_steps lists exactly the action sets the simulator acce
             for (int l = 0; l < 3; ++l) s[l] = lamps >> l & 1;
             s[3 + at] = true;
             std::vector<std::vector<std::int32_t>> by_subsets;
-            for (std::uint32_t mask = 1; mask < (1u << g.num_actions); ++mask) {
+            for (std::uint32_t mask = 0; mask < (1u << g.num_actions); ++mask) {
                 std::vector<std::int32_t> acts;
                 for (std::int32_t a = 0; a < g.num_actions; ++a)
                     if (mask >> a & 1u) acts.push_back(a);

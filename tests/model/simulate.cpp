@@ -27,7 +27,7 @@ struct fixture {
 TEST_CASE("simulate: step rules") {
     fixture f;
     auto s0 = f.g.initial;
-    CHECK(f.sim.refuse_step(s0, {}) == "the step has no action");
+    CHECK(f.sim.refuse_step(s0, {}) == "the step has no action, and the step rules ask for at least one");
     CHECK(f.sim.refuse_step(s0, f.step("jump(2)")) == "jump(2) is never applicable");
     CHECK(f.sim.refuse_step(s0, f.step("move(R) move(L)")).has_value());  // move(L) off the line, and two moves
     auto at1 = fixture::make({}, 1);

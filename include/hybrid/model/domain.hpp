@@ -11,6 +11,9 @@
 //         static void step_rules(auto& s);              // optional: which actions share a step
 //         static void invariants(auto& s);              // optional: clauses on every state
 //     };
+// A step is any set of actions the step rules allow. Unless they ask for one
+// (s.at_least_one(...)), that includes the empty set: a no-op step, which
+// changes nothing and counts toward the makespan.
 #include <type_traits>
 
 #include "action.hpp"

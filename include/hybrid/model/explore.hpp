@@ -11,7 +11,7 @@
 
 namespace hybrid::model {
 
-/// Every valid step (action set) from state s, in increasing id order.
+/// Every valid step (action set, the empty one included) from state s, in increasing id order.
 inline std::vector<std::vector<std::int32_t>> valid_steps(const ground_problem& g, const state& s) {
     simulator sim(g);
     // Actions whose own preconditions (clauses over the state and this action only) hold.
@@ -42,7 +42,7 @@ inline std::vector<std::vector<std::int32_t>> valid_steps(const ground_problem& 
     std::vector<std::int32_t> cur;
     std::function<void(std::size_t)> rec = [&](std::size_t i) {
         if (i == cand.size()) {
-            if (!cur.empty() && !sim.refuse_step(s, cur) && sim.successor(s, cur)) out.push_back(cur);
+            if (!sim.refuse_step(s, cur) && sim.successor(s, cur)) out.push_back(cur);
             return;
         }
         rec(i + 1);

@@ -19,13 +19,15 @@ public:
     explicit simulator(const ground_problem& g) : g_(&g) {}
 
     /// Why the action set cannot be a step in `s` (empty optional: it can).
+    /// An empty set is a step like any other, a no-op, when the step rules
+    /// allow it (they do unless they ask for at least one action).
     std::optional<std::string> refuse_step(const state& s, const std::vector<std::int32_t>& acts) const {
+        if (auto why = refuse_ids(*g_, acts)) return why;
         std::vector<char> on(g_->num_actions, 0);
         for (auto a : acts) {
             if (!g_->enabled[a]) return g_->action_names[a] + " is never applicable";
             on[a] = 1;
         }
-        if (acts.empty()) return std::string("the step has no action");
         auto holds = [&](literal l) {
             bool v = g_->is_action(l) ? on[l.index - g_->num_atoms] : s[l.index];
             return v != l.negated;
@@ -39,7 +41,9 @@ public:
         for (std::size_t k = 0; k < g_->action_groups.size(); ++k) {
             for (auto a : g_->action_groups[k].actions) members[k] += on[a];
             if (g_->action_groups[k].at_most_one && members[k] > 1) return std::string("two actions of one at-most-one group");
-            if (g_->action_groups[k].at_least_one && members[k] == 0) return std::string("no action of a required group");
+            if (g_->action_groups[k].at_least_one && members[k] == 0)
+                return std::string(acts.empty() ? "the step has no action, and the step rules ask for at least one"
+                                                : "no action of a required group");
         }
         for (auto [a, b] : g_->exclusive_groups)
             if (members[a] && members[b]) return std::string("actions of two exclusive groups share the step");
@@ -49,7 +53,8 @@ public:
     /// S_{t+1} from S_t and a valid step; nullopt when two effects disagree.
     std::optional<state> successor(const state& s, const std::vector<std::int32_t>& acts) const {
         std::vector<char> on(g_->num_actions, 0);
-        for (auto a : acts) on[a] = 1;
+        for (auto a : acts)
+            if (a >= 0 && a < g_->num_actions) on[a] = 1;
         std::vector<signed char> set(g_->num_atoms, -1);
         for (const auto& e : g_->effects) {
             if (!on[e.action]) continue;
