@@ -124,3 +124,18 @@ TEST_CASE("lowering the tutorial domain") {
     REQUIRE(g.checks.size() == 1);
     CHECK(g.checks[0].inputs.size() == 2);
 }
+
+namespace {
+struct value_out_of_range : toy::domain {
+    static void goal(auto& g) { g.require(g.template is<toy::at>(7)); }
+};
+struct argument_out_of_range : toy::domain {
+    static void goal(auto& g) { g.require(g.template is<toy::on>(5)); }
+};
+} // namespace
+
+TEST_CASE("range errors name the fluent") {
+    toy::instance in;
+    CHECK_THROWS_WITH(lower<value_out_of_range>(in), "fluent at: value 7 is outside its value set (size 3)");
+    CHECK_THROWS_WITH(lower<argument_out_of_range>(in), "fluent on: argument 0 = 5 is outside its object set (size 3)");
+}

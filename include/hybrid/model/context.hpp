@@ -133,8 +133,8 @@ protected:
             const auto& s = layout_->template shape<F>();
             int v = a[N - 1];
             if (v < 0 || v >= s.values)
-                throw usage_error("fluent value " + std::to_string(v) + " is outside its value set (size " +
-                                  std::to_string(s.values) + ")");
+                throw usage_error(layout<D>::template fluent_name<F>() + ": value " + std::to_string(v) +
+                                  " is outside its value set (size " + std::to_string(s.values) + ")");
             return literal{layout_->template row_atom<F>(a[I]...) + v, false};
         }(std::make_index_sequence<N - 1>{});
     }

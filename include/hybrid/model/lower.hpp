@@ -4,6 +4,7 @@
 // comes out is integer ranges and literal lists (ground.hpp).
 #include <map>
 #include <string>
+#include <type_traits>
 #include <utility>
 
 #include "context.hpp"
@@ -41,10 +42,65 @@ decltype(auto) apply_args(F&& f, const std::vector<int>& a, std::index_sequence<
     return f(a[I]...);
 }
 
+template <class D, class C> constexpr bool reads_whole = requires(reads_context<D>& r) { C::reads(r); };
+template <class D, class C> constexpr bool reads_object = requires(reads_context<D>& r) { C::reads(r, 0); };
+template <class C> constexpr bool per_object = !std::is_same_v<check_split_t<C>, whole_state>;
+
+template <class D, class C> constexpr bool check_reads_ok =
+    per_object<C> ? reads_object<D, C> : (reads_whole<D, C> || reads_object<D, C>);
+
+template <class D, class C> constexpr bool check_reads() {
+    static_assert(reads_whole<D, C> || reads_object<D, C>,
+                  "hybrid: every check must say what it reads: static void reads(auto& r) { r.template read<F>(...); }");
+    static_assert(!per_object<C> || reads_object<D, C> || !reads_whole<D, C>,
+                  "hybrid: a per-object check (using per = ...) reads its object's fluents: static void reads(auto& r, int object)");
+    return true;
+}
+
+template <class D, class L> struct rules;
+template <class D, class... C> struct rules<D, list<C...>> {
+    static constexpr bool ok = requires(initial_context<D>& s) { D::initial(s); } &&
+                               requires(goal_context<D>& g) { D::goal(g); } && (check_reads_ok<D, C> && ...);
+    static constexpr bool check() {
+        static_assert(requires(initial_context<D>& s) { D::initial(s); },
+                      "hybrid: a domain must state its initial state: static void initial(auto& s) { s.set(...); }");
+        static_assert(requires(goal_context<D>& g) { D::goal(g); },
+                      "hybrid: a domain must state its goal: static void goal(auto& g) { g.require(...); }");
+        return (check_reads<D, C>() && ...);
+    }
+};
+
+/// Whether D's lists are well formed (check_domain's rules), so that its rules can be checked.
+template <class D> constexpr bool lists_ok = [] {
+    if constexpr (requires {
+                      typename D::instance;
+                      requires hybrid::detail::is_list<typename D::fluents>::value;
+                      requires hybrid::detail::is_list<typename D::actions>::value;
+                      requires hybrid::detail::is_list<typename D::checks>::value;
+                  })
+        return hybrid::detail::all_fluents<typename D::fluents>::value &&
+               hybrid::detail::all_actions<typename D::actions>::value &&
+               hybrid::detail::all_checks<typename D::checks, typename D::instance>::value;
+    else
+        return false;
+}();
+
+template <class D> ground_problem lower_checked(const typename D::instance& in);
+
 } // namespace detail
 
+/// The ground problem of D on `in`. A domain that misses a rule (initial, goal,
+/// a check's reads) stops the compilation with one sentence naming it.
 template <class D> ground_problem lower(const typename D::instance& in) {
     static_assert(check_domain<D>());
+    if constexpr (detail::lists_ok<D>) {
+        static_assert(detail::rules<D, typename D::checks>::check());
+        if constexpr (detail::rules<D, typename D::checks>::ok) return detail::lower_checked<D>(in);
+    }
+    return {};
+}
+
+template <class D> ground_problem detail::lower_checked(const typename D::instance& in) {
     layout<D> lay(in);
     ground_problem g;
     g.num_atoms = lay.num_atoms;
@@ -134,7 +190,7 @@ template <class D> ground_problem lower(const typename D::instance& in) {
         for (int o = 0; o < objects; ++o) {
             ground_check gc{kind, o, {}, {}};
             reads_context<D> r(lay, gc);
-            if constexpr (requires { C::reads(r, o); })
+            if constexpr (detail::reads_object<D, C>)
                 C::reads(r, o);
             else
                 C::reads(r);

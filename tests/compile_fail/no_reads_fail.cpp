@@ -1,0 +1,10 @@
+// expect: hybrid: every check must say what it reads: static void reads(auto& r) { r.template read<F>(...); }
+#include "mini_domain.hpp"
+struct silent_check {
+    static constexpr std::string_view name = "silent";
+    static bool feasible(const mini::instance&, int, std::span<const int>) { return true; }
+};
+struct silent_domain : mini::domain {
+    using checks = hybrid::list<mini::first_check, silent_check>;
+};
+int main() { return hybrid::planner<silent_domain>(mini::instance{}).problem().num_atoms; }
