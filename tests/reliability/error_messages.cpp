@@ -13,20 +13,30 @@ const std::vector<std::string> checks{"leg", "bal"};
 
 TEST_CASE("strategy spec errors name the offending part", "[reliability][errors]") {
     using Catch::Matchers::Equals;
-    CHECK_THROWS_WITH(hybrid::parse_strategy_spec("", checks), Equals("--strategy: empty strategy assignment (e.g. all=int)"));
-    CHECK_THROWS_WITH(hybrid::parse_strategy_spec("leg", checks), Equals("--strategy: 'leg' is not CHECK=STRATEGY"));
-    CHECK_THROWS_WITH(hybrid::parse_strategy_spec("=int", checks), Equals("--strategy: '=int' is not CHECK=STRATEGY"));
-    CHECK_THROWS_WITH(hybrid::parse_strategy_spec("leg=", checks), Equals("--strategy: 'leg=' is not CHECK=STRATEGY"));
-    CHECK_THROWS_WITH(hybrid::parse_strategy_spec("leg=int,", checks), Equals("--strategy: '' is not CHECK=STRATEGY"));
+    CHECK_THROWS_WITH(hybrid::parse_strategy_spec("", checks), Equals("empty strategy assignment (e.g. all=int)"));
+    CHECK_THROWS_WITH(hybrid::parse_strategy_spec("leg", checks), Equals("'leg' is not CHECK=STRATEGY"));
+    CHECK_THROWS_WITH(hybrid::parse_strategy_spec("=int", checks), Equals("'=int' is not CHECK=STRATEGY"));
+    CHECK_THROWS_WITH(hybrid::parse_strategy_spec("leg=", checks), Equals("'leg=' is not CHECK=STRATEGY"));
+    CHECK_THROWS_WITH(hybrid::parse_strategy_spec("leg=int,", checks), Equals("'' is not CHECK=STRATEGY"));
     CHECK_THROWS_WITH(hybrid::parse_strategy_spec("leg=fast", checks),
-                      Equals("--strategy: unknown strategy 'fast' (known: none, pre, int, int-la, filt, repl, repl-inc, repl-batch)"));
+                      Equals("unknown strategy 'fast' (known: none, pre, int, int-la, filt, repl, repl-inc, repl-batch)"));
     CHECK_THROWS_WITH(hybrid::parse_strategy_spec("arm=int", checks),
-                      Equals("--strategy: the domain has no check 'arm' (its checks: leg, bal)"));
+                      Equals("the domain has no check 'arm' (its checks: leg, bal)"));
     CHECK_THROWS_WITH(hybrid::parse_strategy_spec("leg=int,leg=pre", checks),
-                      Equals("--strategy: check 'leg' is given two strategies"));
+                      Equals("check 'leg' is given two strategies"));
     CHECK_THROWS_WITH(hybrid::parse_strategy_spec("leg=repl,bal=repl-inc", checks),
-                      Equals("--strategy: all Replan checks must use the same mode (repl, repl-inc or repl-batch)"));
+                      Equals("all Replan checks must use the same mode (repl, repl-inc or repl-batch)"));
     CHECK_THROWS_AS(hybrid::parse_strategy_spec("leg=fast", checks), hybrid::input_error);
+    // A library call's message does not speak of a command-line flag; the tool adds it.
+    for (const char* spec : {"", "leg", "leg=fast", "arm=int", "leg=int,leg=pre", "leg=repl,bal=repl-inc"}) {
+        CAPTURE(spec);
+        try {
+            hybrid::parse_strategy_spec(spec, checks);
+            FAIL("accepted");
+        } catch (const hybrid::input_error& e) {
+            CHECK_THAT(e.what(), !Catch::StartsWith("-"));
+        }
+    }
 }
 
 TEST_CASE("with_planner refuses a choice list of the wrong length", "[reliability][errors]") {

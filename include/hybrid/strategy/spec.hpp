@@ -48,11 +48,12 @@ inline std::string strategy_label(const strategy_choice& c) {
 }
 
 /// The choice per check (in the order of `check_names`) that `spec` assigns;
-/// checks it does not name get none. Errors name the offending part.
+/// checks it does not name get none. Errors name the offending part (a tool
+/// reporting them adds its flag's name).
 inline std::vector<strategy_choice> parse_strategy_spec(std::string_view spec, const std::vector<std::string>& check_names) {
     std::vector<strategy_choice> out(check_names.size());
     std::vector<bool> named(check_names.size(), false);
-    if (spec.empty()) throw input_error("--strategy: empty strategy assignment (e.g. all=int)");
+    if (spec.empty()) throw input_error("empty strategy assignment (e.g. all=int)");
     std::size_t pos = 0;
     while (pos <= spec.size()) {
         std::size_t end = spec.find(',', pos);
@@ -60,14 +61,9 @@ inline std::vector<strategy_choice> parse_strategy_spec(std::string_view spec, c
         std::string_view part = spec.substr(pos, end - pos);
         std::size_t eq = part.find('=');
         if (eq == std::string_view::npos || eq == 0 || eq + 1 == part.size())
-            throw input_error("--strategy: '" + std::string(part) + "' is not CHECK=STRATEGY");
+            throw input_error("'" + std::string(part) + "' is not CHECK=STRATEGY");
         std::string_view check = part.substr(0, eq);
-        strategy_choice c;
-        try {
-            c = parse_strategy_name(part.substr(eq + 1));
-        } catch (const input_error& e) {
-            throw input_error(std::string("--strategy: ") + e.what());
-        }
+        const strategy_choice c = parse_strategy_name(part.substr(eq + 1));
         if (check == "all") {
             for (std::size_t k = 0; k < out.size(); ++k)
                 if (!named[k]) out[k] = c;
@@ -77,9 +73,9 @@ inline std::vector<strategy_choice> parse_strategy_spec(std::string_view spec, c
             if (k == check_names.size()) {
                 std::string known;
                 for (const auto& n : check_names) known += (known.empty() ? "" : ", ") + n;
-                throw input_error("--strategy: the domain has no check '" + std::string(check) + "' (its checks: " + known + ")");
+                throw input_error("the domain has no check '" + std::string(check) + "' (its checks: " + known + ")");
             }
-            if (named[k]) throw input_error("--strategy: check '" + std::string(check) + "' is given two strategies");
+            if (named[k]) throw input_error("check '" + std::string(check) + "' is given two strategies");
             named[k] = true;
             out[k] = c;
         }
@@ -90,7 +86,7 @@ inline std::vector<strategy_choice> parse_strategy_spec(std::string_view spec, c
     for (const auto& c : out)
         if (c.kind == strategy_kind::replan) {
             if (replan_seen && c.mode != mode)
-                throw input_error("--strategy: all Replan checks must use the same mode (repl, repl-inc or repl-batch)");
+                throw input_error("all Replan checks must use the same mode (repl, repl-inc or repl-batch)");
             replan_seen = true;
             mode = c.mode;
         }
