@@ -107,3 +107,15 @@ TEST_CASE("hybrid-plan --timeout stops a long run with exit code 3", "[tools][hy
     CHECK(j.at("timed_out") == true);
     CHECK(j.at("time_all").get<double>() < 5);
 }
+
+TEST_CASE("hybrid-plan --explain prints the first plan's history on stderr", "[tools][hybrid-plan]") {
+    const std::string args = "--instance " + shared("instances/legged/ll-01.json") + " --strategy leg=pre,bal=int --mode first --explain";
+    const run_result r = run(args);
+    INFO("stderr: " << r.err);
+    CHECK(r.exit_code == 0);
+    CHECK(json::accept(r.out));  // stdout stays one JSON object
+    CHECK_THAT(r.err, Catch::StartsWith("S0: "));
+    CHECK_THAT(r.err, Catch::Contains("\nstep 0: ") && Catch::Contains("  check bal (object 0): ") &&
+                          Catch::Contains("\nS5: ") && Catch::Contains("goal: holds in S5\nfeasible\n"));
+    CHECK_THAT(r.err, !Catch::Contains("FAILS"));
+}

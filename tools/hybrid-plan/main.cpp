@@ -51,6 +51,8 @@ and horizon.
                       (legged: leg; manipulation: rob, pay) and exit, no planning
   --render FILE       draw the first plan found: FILE.html, a page stepping through
                       it; FILE.svg, one file per state (FILE-000.svg, FILE-001.svg, ...)
+  --explain           print the first plan's history on stderr: each state's atoms,
+                      each check's inputs and verdict, each step's actions
   --help              this text
 
 Exit code: 0 the run completed (with plans or without), 1 bad input or usage,
@@ -120,6 +122,8 @@ request parse_command_line(int argc, char** argv) {
             r.dimacs_path = value();
         } else if (flag == "--dump-check") {
             r.dump_check = value();
+        } else if (flag == "--explain") {
+            r.explain = true;
         } else if (flag == "--render") {
             r.render_path = value();
             if (!r.render_path->ends_with(".html") && !r.render_path->ends_with(".svg"))

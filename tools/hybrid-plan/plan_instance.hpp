@@ -9,6 +9,7 @@
 #include <vector>
 
 #include <hybrid/dispatch.hpp>
+#include <hybrid/model/explain.hpp>
 #include <hybrid/plan.hpp>
 #include <hybrid_tools/peak_rss.hpp>
 
@@ -54,7 +55,13 @@ void write_dimacs_file(const Planner& planner, const std::string& path, const hy
 
 template <class D> int plan_instance(const typename D::instance& in, const request& r) {
     const std::vector<std::string> checks = hybrid::check_names<D>();
-    const std::vector<hybrid::strategy_choice> choices = hybrid::parse_strategy_spec(r.strategy, checks);
+    const std::vector<hybrid::strategy_choice> choices = [&] {
+        try {
+            return hybrid::parse_strategy_spec(r.strategy, checks);
+        } catch (const hybrid::input_error& e) {
+            throw hybrid::input_error(std::string("--strategy: ") + e.what());
+        }
+    }();
     run_guard& guard = run_guard::instance();
     guard.describe_run(in.name, normalised_spec(checks, choices), r.options.mode == hybrid::mode::first ? "first" : "all");
     return hybrid::with_planner<D>(choices, [&]<class P>(P*) {
@@ -62,6 +69,10 @@ template <class D> int plan_instance(const typename D::instance& in, const reque
         if (r.dimacs_path) write_dimacs_file(planner, *r.dimacs_path, r.options);
         hybrid::solve_result result = planner.solve(r.options);
         result.stats.peak_rss_mb = hybrid::tools::peak_rss_mb();
+        if (r.explain) {
+            if (result.plans.empty()) std::cerr << "hybrid-plan: --explain: no feasible plan to explain\n";
+            else hybrid::model::explain_plan<D>(std::cerr, in, planner.problem(), result.plans.front());
+        }
         if (r.render_path) {
             if (result.plans.empty()) std::cerr << "hybrid-plan: --render: no feasible plan to draw\n";
             else hybrid::render::write_rendering(*r.render_path, in, planner.problem(), result.plans.front());

@@ -25,6 +25,7 @@ struct request {
     std::optional<std::string> dump_check;    ///< --dump-check NAME
     std::uint64_t memory_limit_mb = 0;        ///< --memory-limit MB, 0 = none
     std::optional<std::string> render_path;   ///< --render FILE.html|FILE.svg: draw the first plan found
+    bool explain = false;                     ///< --explain: the first plan's history on stderr
 };
 
 /// Per-domain entry points, one translation unit each (legged.cpp,
