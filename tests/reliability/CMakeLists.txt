@@ -14,3 +14,6 @@ if(TARGET hybrid-plan)
   set_tests_properties(reliability_cli_limits PROPERTIES LABELS slow)  # real time limits, seconds each
 endif()
 hybrid_add_test(reliability_error_messages error_messages.cpp)
+hybrid_add_test(reliability_random_problems random_problems.cpp)
+add_test(NAME reliability_random_problems_slow COMMAND reliability_random_problems "[slow]")
+set_tests_properties(reliability_random_problems_slow PROPERTIES LABELS slow)
