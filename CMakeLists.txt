@@ -81,8 +81,13 @@ if(HYBRID_SANITIZE)
   target_link_options(hybrid_dev INTERFACE -fsanitize=address,undefined)
 endif()
 
-# The shared reference material (instances, CNF corpus) sits beside the repository.
-set(HYBRID_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Reference material")
+# The instances and reference data ship with the repository: one folder
+# examples/<domain>/instances/ per domain, and tests/data/reference/ (tiny instances,
+# plan counts, check tables, CNF corpus; origin in its README). The material they
+# were copied from, when present beside the repository, adds a comparison test.
+set(HYBRID_EXAMPLES_DIR "${CMAKE_CURRENT_SOURCE_DIR}/examples" CACHE PATH "Example domains, with their instances in <domain>/instances/")
+set(HYBRID_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tests/data/reference" CACHE PATH "Reference data of the tests")
+set(HYBRID_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Optional: the reference material the shipped data was copied from")
 
 find_package(nlohmann_json 3 REQUIRED)
 

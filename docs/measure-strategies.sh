@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
-# The measurements quoted in docs/strategies.md: hybrid-plan on the reference
-# instances, one line per (instance, strategy), as a Markdown table.
+# The measurements quoted in docs/strategies.md: hybrid-plan on the shipped
+# public instances, one line per (instance, strategy), as a Markdown table.
 #   docs/measure-strategies.sh BUILD_DIR [MODE [TIMEOUT]]   (MODE: all or first; default all, 60 s)
 set -euo pipefail
 build=${1:?usage: measure-strategies.sh BUILD_DIR [MODE [TIMEOUT]]}
 mode=${2:-all} timeout=${3:-60}
 tool=$build/tools/hybrid-plan
-instances=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../shared/instances" && pwd)
+examples=$(cd "$(dirname "${BASH_SOURCE[0]}")/../examples" && pwd)
 
 runs=(
   "legged/ll-01 leg=pre,bal=int" "legged/ll-01 all=int" "legged/ll-01 all=int-la" "legged/ll-01 all=pre"
@@ -25,8 +25,9 @@ echo "| instance | strategy | plans | time_first s | time_all s | ll_count | inf
 echo "|---|---|---|---|---|---|---|---|---|"
 for run in "${runs[@]}"; do
   read -r instance spec <<<"$run"
+  file=$examples/${instance%%/*}/instances/${instance#*/}.json
   set +e
-  out=$("$tool" --instance "$instances/$instance.json" --strategy "$spec" --mode "$mode" --timeout "$timeout" 2>&1)
+  out=$("$tool" --instance "$file" --strategy "$spec" --mode "$mode" --timeout "$timeout" 2>&1)
   rc=$?
   set -e
   name=$(basename "$instance")

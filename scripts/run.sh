@@ -9,7 +9,7 @@ cd "$root"
 # The main job: a tool from tools/ (built into $BUILD_DIR/tools/) and its arguments,
 # relative to the repository root.
 main_tool=hybrid-plan
-main_args=(--instance ../shared/instances/legged/ll-01.json --strategy leg=pre,bal=int --mode first --print-plans)
+main_args=(--instance examples/legged/instances/ll-01.json --strategy leg=pre,bal=int --mode first --print-plans)
 
 build_dir=${BUILD_DIR:-build}
 BUILD_DIR=$build_dir scripts/configure.sh >&2

@@ -8,7 +8,8 @@ function(hybrid_add_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE hybrid_dev hybrid_catch_main nlohmann_json::nlohmann_json)
   target_compile_definitions(${name} PRIVATE
-    HYBRID_SHARED_DIR="${HYBRID_SHARED_DIR}"
+    HYBRID_EXAMPLES_DIR="${HYBRID_EXAMPLES_DIR}"
+    HYBRID_REFERENCE_DIR="${HYBRID_REFERENCE_DIR}"
     HYBRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HYBRID_BINARY_DIR="${PROJECT_BINARY_DIR}")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tests)

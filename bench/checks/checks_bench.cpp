@@ -93,7 +93,7 @@ void bench_tables(const std::string& path) {
 } // namespace
 
 int main(int argc, char** argv) {
-    const std::string shared = argc > 1 ? argv[1] : "../shared";
+    const std::string examples = argc > 1 ? argv[1] : "examples";
     bench_balance();
-    bench_tables(shared + "/instances/manipulation/rm-01.json");
+    bench_tables(examples + "/manipulation/instances/rm-01.json");
 }

@@ -51,24 +51,24 @@ void compare(const typename D::instance& in, const std::string& name, const std:
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::cerr << "usage: dispatch_bench SHARED_DIR [REPS]\n";
+        std::cerr << "usage: dispatch_bench EXAMPLES_DIR [REPS]\n";
         return 1;
     }
-    const std::string shared = argv[1];
+    const std::string examples = argv[1];
     const int reps = argc > 2 ? std::stoi(argv[2]) : 5;
     std::cout << "| instance | strategy | plans (compile-time) | plans (virtual) | compile-time s | virtual s | ratio |\n"
               << "|---|---|---|---|---|---|---|\n";
     // Runs that finish ALL within seconds (FILT and REPL on the legged instances do not).
     for (std::string i : {"ll-01", "ll-02", "ll-04"}) {
-        auto in = legged::load_instance(shared + "/instances/legged/" + i + ".json");
+        auto in = legged::load_instance(examples + "/legged/instances/" + i + ".json");
         for (std::string spec : {"all=int", "leg=pre,bal=int", "all=repl-inc"}) compare<legged::domain>(in, i, spec, reps);
     }
     {
-        auto in = legged::load_instance(shared + "/instances/legged/ll-01.json");
+        auto in = legged::load_instance(examples + "/legged/instances/ll-01.json");
         for (std::string spec : {"leg=pre,bal=filt", "leg=pre,bal=repl"}) compare<legged::domain>(in, "ll-01", spec, reps);
     }
     for (std::string i : {"rm-01", "rm-02"}) {
-        auto in = manipulation::load_instance(shared + "/instances/manipulation/" + i + ".json");
+        auto in = manipulation::load_instance(examples + "/manipulation/instances/" + i + ".json");
         for (std::string spec : {"all=int", "all=pre", "all=repl"}) compare<manipulation::domain>(in, i, spec, reps);
         if (i == "rm-02") compare<manipulation::domain>(in, i, "all=filt", reps);  // rm-01: FILT finds no plan in minutes
     }

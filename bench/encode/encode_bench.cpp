@@ -50,16 +50,17 @@ template <class D> void measure(const typename D::instance& in, const std::strin
 
 int main(int argc, char** argv) {
     if (argc < 2) {
-        std::cerr << "usage: encode_bench SHARED_DIR [REPS]\n";
+        std::cerr << "usage: encode_bench EXAMPLES_DIR [REPS]\n";
         return 1;
     }
-    const std::filesystem::path shared = argv[1];
+    const std::filesystem::path examples = argv[1];
     const int reps = argc > 2 ? std::stoi(argv[2]) : 5;
     std::cout << "| instance | horizon | atoms | actions | variables | clauses | lower ms | encode ms | total ms |\n"
               << "|---|---|---|---|---|---|---|---|---|\n";
     for (const char* dir : {"legged", "manipulation"}) {
         std::vector<std::filesystem::path> files;
-        for (const auto& e : std::filesystem::directory_iterator(shared / "instances" / dir)) files.push_back(e.path());
+        for (const auto& e : std::filesystem::directory_iterator(examples / dir / "instances"))
+            if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
         std::sort(files.begin(), files.end());
         for (const auto& f : files) {
             if (std::string(dir) == "legged") measure<legged::domain>(legged::load_instance(f), f.stem(), reps);

@@ -1,16 +1,16 @@
 #!/usr/bin/env bash
 # Encoding time per public instance at its horizon, and the compile time of
 # one translation unit that instantiates a planner for one domain (-O2).
-#   bench/encode/run.sh [SHARED_DIR] [REPS]
+#   bench/encode/run.sh [EXAMPLES_DIR] [REPS]   (EXAMPLES_DIR holds <domain>/instances/)
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
-shared=${1:-$root/../shared}
+examples=${1:-$root/examples}
 reps=${2:-5}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
 flags=(-std=c++20 -O2 -DNDEBUG -I"$root/include" -I"$root/examples" -I/usr/include/eigen3)
 g++ "${flags[@]}" "$root/bench/encode/encode_bench.cpp" -o "$out/encode_bench"
-"$out/encode_bench" "$shared" "$reps"
+"$out/encode_bench" "$examples" "$reps"
 echo
 echo "| translation unit | compile wall s (-O2) | compile CPU s (user+sys) |"
 echo "|---|---|---|"

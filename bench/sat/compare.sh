@@ -5,13 +5,13 @@
 #
 #   bench/sat/compare.sh [HYBRID_SAT] [CNF_DIR] [MIN_BYTES]
 #
-# Defaults: build/tools/hybrid-sat, ../shared/cnf beside the repository, files of at
+# Defaults: build/tools/hybrid-sat, the shipped corpus tests/data/reference/cnf, files of at
 # least 8000 bytes. Each solver must give the same answer (exit code 10 or 20).
 set -euo pipefail
 here="$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)"
 root="$(cd "$here/../.." && pwd)"
 hybrid="${1:-$root/build/tools/hybrid-sat}"
-cnf_dir="${2:-$root/../shared/cnf}"
+cnf_dir="${2:-$root/tests/data/reference/cnf}"
 min_bytes="${3:-8000}"
 
 for tool in "$hybrid" minisat cadical; do

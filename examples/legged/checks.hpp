@@ -1,5 +1,5 @@
 #pragma once
-// The legged domain's two low-level checks (shared/domains/legged.md).
+// The legged domain's two low-level checks (docs/domains/legged.md).
 #include <array>
 #include <cstddef>
 #include <span>

@@ -1,5 +1,5 @@
 #pragma once
-// Legged Locomotion (shared/domains/legged.md) in the library's domain language:
+// Legged Locomotion (docs/domains/legged.md) in the library's domain language:
 // a four-legged robot lifts and places its legs and shifts its centre of mass
 // over a grid, under two checks: leg reach (per leg) and balance.
 #include <array>

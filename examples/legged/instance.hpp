@@ -1,5 +1,5 @@
 #pragma once
-// The legged-locomotion benchmark domain's instance data (shared/domains/legged.md):
+// The legged-locomotion benchmark domain's instance data (docs/domains/legged.md):
 // plain values, no planner types.
 #include <algorithm>
 #include <array>
@@ -35,7 +35,7 @@ struct instance {
     bool is_blocked(cell c) const { return std::find(blocked.begin(), blocked.end(), c) != blocked.end(); }
     int cells() const { return width * height; }
     /// x-major: `index = x·height + y`, so increasing indices list the cells in
-    /// lexicographic order of (x, y), as the truth tables in shared/instances/tables do.
+    /// lexicographic order of (x, y), as the truth tables in tests/data/reference/tables do.
     int index(cell c) const { return c.x * height + c.y; }
     cell cell_at(int index) const { return {index / height, index % height}; }
 };

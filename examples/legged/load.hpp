@@ -1,5 +1,5 @@
 #pragma once
-// Strict loader for legged instance files (shared/domains/legged.md, "Instance file").
+// Strict loader for legged instance files (docs/domains/legged.md, "Instance file").
 // Every problem is a hybrid::input_error "<file>: <field>: <what>".
 #include <string>
 

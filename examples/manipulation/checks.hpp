@@ -1,5 +1,5 @@
 #pragma once
-// The manipulation domain's two low-level checks (shared/domains/manipulation.md), per
+// The manipulation domain's two low-level checks (docs/domains/manipulation.md), per
 // input and as one batch computing the whole input space for Pre.
 #include <cstdint>
 #include <optional>
@@ -67,7 +67,7 @@ inline bool payload_clear(const instance& in, cell a, cell b) {
 
 /// The whole input space of both checks: `rob[index(ee0) * cells() + index(ee1)]` is
 /// robots_clear(ee0, ee1) and `pay[index(a) * cells() + index(b)]` is payload_clear(a, b),
-/// 1 or 0. In x-major index order this is the line order of shared/instances/tables.
+/// 1 or 0. In x-major index order this is the line order of tests/data/reference/tables.
 struct check_tables {
     std::vector<std::uint8_t> rob, pay;
 };

@@ -1,5 +1,5 @@
 #pragma once
-// Robotic Manipulation (shared/domains/manipulation.md) in the library's domain
+// Robotic Manipulation (docs/domains/manipulation.md) in the library's domain
 // language: two arms carry rods together over a table, under two checks: the
 // arms do not collide (inverse kinematics) and a rod misses the obstacles.
 #include <span>

@@ -1,6 +1,6 @@
 #pragma once
 // The robotic-manipulation benchmark domain's instance data
-// (shared/domains/manipulation.md): plain values, no planner types.
+// (docs/domains/manipulation.md): plain values, no planner types.
 #include <algorithm>
 #include <array>
 #include <compare>
@@ -58,7 +58,7 @@ struct instance {
     bool is_blocked(cell c) const { return std::find(blocked.begin(), blocked.end(), c) != blocked.end(); }
     int cells() const { return width * height; }
     /// x-major: `index = x·height + y`, so increasing indices list the cells in
-    /// lexicographic order of (x, y), as the truth tables in shared/instances/tables do.
+    /// lexicographic order of (x, y), as the truth tables in tests/data/reference/tables do.
     int index(cell c) const { return c.x * height + c.y; }
     cell cell_at(int index) const { return {index / height, index % height}; }
     /// The world point of a cell: (x·cell, y·cell, work_height).

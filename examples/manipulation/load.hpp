@@ -1,5 +1,5 @@
 #pragma once
-// Strict loader for manipulation instance files (shared/domains/manipulation.md,
+// Strict loader for manipulation instance files (docs/domains/manipulation.md,
 // "Instance file"). Every problem is a hybrid::input_error "<file>: <field>: <what>".
 #include <cstdlib>
 #include <string>

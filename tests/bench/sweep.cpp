@@ -28,7 +28,7 @@ using pre_int = planner<legged::domain, Pre<legged::leg_reach>, Interleaved<legg
 
 std::vector<std::string> tiny_legged() {
     std::vector<std::string> out;
-    for (int k = 1; k <= 5; ++k) out.push_back(std::string(HYBRID_SHARED_DIR) + "/instances/tiny/tl-0" + std::to_string(k) + ".json");
+    for (int k = 1; k <= 5; ++k) out.push_back(std::string(HYBRID_REFERENCE_DIR) + "/tiny/tl-0" + std::to_string(k) + ".json");
     return out;
 }
 
@@ -112,7 +112,7 @@ TEST_CASE("the sweep writes one well-formed line per run, agreeing with in-proce
 
 TEST_CASE("a run that reaches its time limit is reported as a timeout with its partial statistics") {
     const auto configs = bench::configurations<legged::domain>(hana::tuple_t<filt>);
-    const auto instances = bench::load_instances({std::string(HYBRID_SHARED_DIR) + "/instances/legged/ll-02.json"}, legged::load_instance);
+    const auto instances = bench::load_instances({std::string(HYBRID_EXAMPLES_DIR) + "/legged/instances/ll-02.json"}, legged::load_instance);
     bench::sweep_options opt;
     opt.timeout = 0.2;
     opt.modes = {mode::all};

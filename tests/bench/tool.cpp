@@ -10,7 +10,7 @@
 namespace {
 
 const std::string tool = std::string(HYBRID_BINARY_DIR) + "/tools/hybrid-bench";
-const std::string tiny = std::string(HYBRID_SHARED_DIR) + "/instances/tiny/";
+const std::string tiny = std::string(HYBRID_REFERENCE_DIR) + "/tiny/";
 
 std::string scratch(const std::string& name) {
     auto dir = std::filesystem::temp_directory_path() / ("hybrid-bench-tool-" + std::to_string(::getpid())) / name;

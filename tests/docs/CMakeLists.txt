@@ -1,7 +1,7 @@
 # Every C++ snippet of the documentation builds and runs: the ```cpp blocks of
 # each page of docs/ and of README.md form one program (extract_snippets.cmake),
-# run from the source tree so that "../shared/..." finds the reference
-# material, as the README's commands do. Editing a page re-runs CMake.
+# run from the source tree so that "examples/legged/instances/..." finds the
+# shipped instances, as the README's commands do. Editing a page re-runs CMake.
 include(${CMAKE_CURRENT_SOURCE_DIR}/extract_snippets.cmake)
 
 file(GLOB hybrid_doc_pages CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/docs/*.md)

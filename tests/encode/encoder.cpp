@@ -68,7 +68,7 @@ template <class D> void check_candidates(const typename D::instance& in, int n, 
 }
 
 template <class D, class Load> void for_tiny(const std::string& domain, Load load) {
-    for (const auto& f : instance_files("tiny", domain)) {
+    for (const auto& f : instance_files(test_support::reference_file("tiny"), domain)) {
         CAPTURE(f);
         auto in = load(f);
         check_candidates<D>(in, in.horizon, expected(f).at("candidates").get<std::uint64_t>());
@@ -96,7 +96,7 @@ TEST_CASE("encoder: candidates of the toy and tutorial domains, every makespan u
 
 TEST_CASE("encoder: ALL without checks stops at the cap on public instances") {
     for (const char* name : {"ll-01", "rm-02"}) {
-        auto f = test_support::shared(std::string("instances/") + (name[0] == 'l' ? "legged/" : "manipulation/") + name + ".json");
+        auto f = test_support::instance_file(std::string(name[0] == 'l' ? "legged/" : "manipulation/") + name + ".json");
         CAPTURE(f);
         auto ref = expected(f);
         auto exact = ref.contains("candidates_exact") ? ref["candidates_exact"] : ref["candidates"];
@@ -118,11 +118,11 @@ TEST_CASE("encoder: ALL without checks stops at the cap on public instances") {
 }
 
 TEST_CASE("encoder: the same instance gives the same plans in the same order") {
-    auto f = test_support::shared("instances/tiny/tl-02.json");
+    auto f = test_support::reference_file("tiny/tl-02.json");
     auto in = legged::load_instance(f);
     auto a = enumerate_candidates<legged::domain>(in, in.horizon), b = enumerate_candidates<legged::domain>(in, in.horizon);
     CHECK(a.plans == b.plans);
-    auto m = manipulation::load_instance(test_support::shared("instances/manipulation/rm-02.json"));
+    auto m = manipulation::load_instance(test_support::instance_file("manipulation/rm-02.json"));
     auto x = test_support::run_spec<manipulation::domain>(m, "all=int", {.mode = mode::all});
     auto y = test_support::run_spec<manipulation::domain>(m, "all=int", {.mode = mode::all});
     CHECK(x.plans == y.plans);
@@ -146,18 +146,18 @@ template <class D> void check_incremental(const typename D::instance& in, int ma
 } // namespace
 
 TEST_CASE("encoder: the incremental horizon finds the smallest makespan") {
-    for (const auto& f : instance_files("tiny", "legged")) {
+    for (const auto& f : instance_files(test_support::reference_file("tiny"), "legged")) {
         CAPTURE(f);
         auto in = legged::load_instance(f);
         check_incremental<legged::domain>(in, in.horizon + 1, smallest_by_steps<legged::domain>(in, in.horizon + 1));
     }
-    for (const auto& f : instance_files("tiny", "manipulation")) {
+    for (const auto& f : instance_files(test_support::reference_file("tiny"), "manipulation")) {
         CAPTURE(f);
         auto in = manipulation::load_instance(f);
         check_incremental<manipulation::domain>(in, in.horizon + 1, smallest_by_steps<manipulation::domain>(in, in.horizon + 1));
     }
     for (const char* name : {"legged/ll-01", "legged/ll-02", "manipulation/rm-01", "manipulation/rm-02"}) {
-        auto f = test_support::shared(std::string("instances/") + name + ".json");
+        auto f = test_support::instance_file(std::string(name) + ".json");
         CAPTURE(f);
         int ref = expected(f).at("min_makespan").get<int>();
         if (name[0] == 'l') check_incremental<legged::domain>(legged::load_instance(f), ref + 2, ref);
@@ -229,7 +229,7 @@ template <class D> void check_dimacs(const typename D::instance& in, const std::
 } // namespace
 
 TEST_CASE("encoder: write_dimacs gives a CNF whose satisfiability MiniSat confirms") {
-    for (const auto& f : instance_files("tiny", "legged")) {
+    for (const auto& f : instance_files(test_support::reference_file("tiny"), "legged")) {
         CAPTURE(f);
         auto in = legged::load_instance(f);
         for (int n : {1, in.horizon}) {
@@ -238,7 +238,7 @@ TEST_CASE("encoder: write_dimacs gives a CNF whose satisfiability MiniSat confir
             check_dimacs<legged::domain>(in, "leg=pre,bal=none", n);
         }
     }
-    for (const auto& f : instance_files("tiny", "manipulation")) {
+    for (const auto& f : instance_files(test_support::reference_file("tiny"), "manipulation")) {
         CAPTURE(f);
         auto in = manipulation::load_instance(f);
         for (int n : {2, in.horizon}) {

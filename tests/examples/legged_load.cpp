@@ -12,14 +12,14 @@ using Catch::Matchers::StartsWith;
 
 namespace {
 // ll-03: legs [2,9] [4,7] [2,7] [0,7], CM [2,8], blocked includes [1,7] and [2,6].
-json good() { return read_json(std::string(HYBRID_SHARED_DIR) + "/instances/legged/ll-03.json"); }
+json good() { return read_json(test_support::instance_file("legged/ll-03.json")); }
 std::string error(const json& j) {
     return error_of([](const json& v) { return legged::parse_instance(v, "ll-03.json"); }, j);
 }
 } // namespace
 
-TEST_CASE("every shared legged instance loads", "[examples][legged][load]") {
-    const auto files = shared_instance_files("legged");
+TEST_CASE("every shipped legged instance loads", "[examples][legged][load]") {
+    const auto files = shipped_instance_files("legged");
     CHECK(files.size() >= 15);
     for (const auto& f : files) {
         INFO(f);

@@ -1,6 +1,6 @@
 // The legged benchmark instances: for every instance and the configurations
 // of the paper (FILT, REPL, INT, PRE(leg) with FILT/REPL/INT(bal)) the
-// feasible plans equal shared/instances/expected.json and each validates; the
+// feasible plans equal the reference counts (tests/data/reference/expected.json) and each validates; the
 // incremental horizon finds the instance's smallest makespan; the slack
 // instances give their exact counts with INT. Runs measured over ~20 s are
 // tagged [.slow]: hidden from the default run, run by their own ctest entry
@@ -13,7 +13,7 @@
 
 using namespace hybrid;
 using test_support::expected;
-using test_support::shared;
+using test_support::instance_file;
 
 namespace {
 void check_all(const std::string& file, const std::string& spec) {
@@ -22,7 +22,7 @@ void check_all(const std::string& file, const std::string& spec) {
 void check_first(const std::string& file, const std::string& spec) {
     test_support::check_first<legged::domain>(&legged::load_instance, file, spec);
 }
-std::string instance(const std::string& name) { return shared("instances/legged/" + name + ".json"); }
+std::string instance(const std::string& name) { return instance_file("legged/" + name + ".json"); }
 } // namespace
 
 // Which runs go where was measured (Release, hybrid-plan): INT and PRE+INT ALL
@@ -80,5 +80,5 @@ TEST_CASE("legged: the incremental horizon is the smallest makespan") {
 }
 
 TEST_CASE("legged: the slack instances with INT") {
-    for (const auto& f : test_support::instance_files("slack", "legged")) check_all(f, "all=int");
+    for (const auto& f : test_support::instance_files(instance_file("legged/slack"), "legged")) check_all(f, "all=int");
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers for the loader tests: the shared instance files, and the message a loader
+// Helpers for the loader tests: the shipped instance files, and the message a loader
 // throws for a JSON value.
 #include <filesystem>
 #include <fstream>
@@ -10,12 +10,14 @@
 
 #include <hybrid/error.hpp>
 
-/// Every instance file of `domain` under shared/instances/{legged,manipulation,tiny,slack}.
-inline std::vector<std::string> shared_instance_files(const std::string& domain) {
+#include "support/data.hpp"
+
+/// Every shipped instance file of `domain`: examples/<domain>/instances/ with its
+/// subfolders, and the tiny instances of the reference data.
+inline std::vector<std::string> shipped_instance_files(const std::string& domain) {
     std::vector<std::string> files;
-    for (const char* dir : {"legged", "manipulation", "tiny", "slack"})
-        for (const auto& entry :
-             std::filesystem::directory_iterator(std::string(HYBRID_SHARED_DIR) + "/instances/" + dir)) {
+    for (const std::string& dir : {test_support::instance_file(domain + "/"), test_support::reference_file("tiny")})
+        for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
             if (entry.path().extension() != ".json" || entry.path().filename() == "expected.json")
                 continue;
             std::ifstream in(entry.path());

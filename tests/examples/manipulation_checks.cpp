@@ -11,7 +11,7 @@ using manipulation::cell;
 
 namespace {
 manipulation::instance rm01() {
-    return manipulation::load_instance(std::string(HYBRID_SHARED_DIR) + "/instances/manipulation/rm-01.json");
+    return manipulation::load_instance(test_support::instance_file("manipulation/rm-01.json"));
 }
 } // namespace
 
@@ -56,11 +56,14 @@ TEST_CASE("the batch tables equal the per-input checks and the reference tables"
     CHECK(mismatches == 0);
 }
 
-TEST_CASE("batch equals per-input on every shared manipulation instance", "[examples][manipulation]") {
-    for (const char* name : {"manipulation/rm-02.json", "manipulation/rm-03.json", "manipulation/rm-04.json",
-                             "manipulation/rm-05.json", "tiny/tm-01.json", "tiny/tm-03.json", "tiny/tm-05.json"}) {
-        INFO(name);
-        const auto in = manipulation::load_instance(std::string(HYBRID_SHARED_DIR) + "/instances/" + name);
+TEST_CASE("batch equals per-input on every shipped manipulation instance", "[examples][manipulation]") {
+    for (const std::string& file :
+         {test_support::instance_file("manipulation/rm-02.json"), test_support::instance_file("manipulation/rm-03.json"),
+          test_support::instance_file("manipulation/rm-04.json"), test_support::instance_file("manipulation/rm-05.json"),
+          test_support::reference_file("tiny/tm-01.json"), test_support::reference_file("tiny/tm-03.json"),
+          test_support::reference_file("tiny/tm-05.json")}) {
+        INFO(file);
+        const auto in = manipulation::load_instance(file);
         const auto tables = manipulation::precompute_tables(in);
         std::size_t mismatches = 0;
         for (int i = 0; i < in.cells(); ++i)

@@ -13,14 +13,14 @@ using Catch::Matchers::StartsWith;
 namespace {
 // rm-01: 11x11, blocked [1,9] [10,10]; end effectors [5,8] and [8,8];
 // one rod on [7,9] [7,10] with goal [4,9] [4,10]; three obstacles.
-json good() { return read_json(std::string(HYBRID_SHARED_DIR) + "/instances/manipulation/rm-01.json"); }
+json good() { return read_json(test_support::instance_file("manipulation/rm-01.json")); }
 std::string error(const json& j) {
     return error_of([](const json& v) { return manipulation::parse_instance(v, "rm-01.json"); }, j);
 }
 } // namespace
 
-TEST_CASE("every shared manipulation instance loads", "[examples][manipulation][load]") {
-    const auto files = shared_instance_files("manipulation");
+TEST_CASE("every shipped manipulation instance loads", "[examples][manipulation][load]") {
+    const auto files = shipped_instance_files("manipulation");
     CHECK(files.size() >= 13);
     for (const auto& f : files) {
         INFO(f);

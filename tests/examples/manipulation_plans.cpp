@@ -1,6 +1,6 @@
 // The manipulation benchmark instances: for every instance and the
 // configurations of the paper (FILT, REPL, PRE, INT) the
-// feasible plans equal shared/instances/expected.json and each validates; the
+// feasible plans equal the reference counts (tests/data/reference/expected.json) and each validates; the
 // incremental horizon finds the instance's smallest makespan; the slack
 // instances give their exact counts with INT. Runs measured over ~20 s are
 // tagged [.slow]: hidden from the default run, run by their own ctest entry
@@ -13,7 +13,7 @@
 
 using namespace hybrid;
 using test_support::expected;
-using test_support::shared;
+using test_support::instance_file;
 
 namespace {
 void check_all(const std::string& file, const std::string& spec) {
@@ -22,7 +22,7 @@ void check_all(const std::string& file, const std::string& spec) {
 void check_first(const std::string& file, const std::string& spec) {
     test_support::check_first<manipulation::domain>(&manipulation::load_instance, file, spec);
 }
-std::string instance(const std::string& name) { return shared("instances/manipulation/" + name + ".json"); }
+std::string instance(const std::string& name) { return instance_file("manipulation/" + name + ".json"); }
 } // namespace
 
 // Which runs go where was measured (Release, hybrid-plan): PRE and INT ALL take
@@ -62,5 +62,5 @@ TEST_CASE("manipulation: the incremental horizon is the smallest makespan") {
 }
 
 TEST_CASE("manipulation: the slack instances with INT") {
-    for (const auto& f : test_support::instance_files("slack", "manipulation")) check_all(f, "all=int");
+    for (const auto& f : test_support::instance_files(instance_file("manipulation/slack"), "manipulation")) check_all(f, "all=int");
 }

@@ -1,5 +1,5 @@
 #pragma once
-// Reads the check truth tables of shared/instances/tables (format in its README.md).
+// Reads the check truth tables of tests/data/reference/tables (format in its README.md).
 #include <array>
 #include <fstream>
 #include <string>
@@ -7,13 +7,15 @@
 
 #include <catch2/catch.hpp>
 
+#include "support/data.hpp"
+
 struct truth_row {
     std::array<int, 4> cells; // x0 y0 x1 y1
     int value;                // 1 passes, 0 fails
 };
 
 inline std::vector<truth_row> read_truth_table(const std::string& name) {
-    std::ifstream in(std::string(HYBRID_SHARED_DIR) + "/instances/tables/" + name);
+    std::ifstream in(test_support::reference_file("tables/" + name));
     REQUIRE(in);
     std::vector<truth_row> rows;
     truth_row r;

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Builds the fuzz targets with clang's libFuzzer (plus ASan and UBSan) and runs each
-# for SECONDS seconds, from a corpus seeded with ../shared (CNF files, instance files)
+# for SECONDS seconds, from a corpus seeded with the shipped CNF files and instance files
 # and seeds/<target>/. A finding (crash, sanitizer report, unexpected exception, wrong
 # answer, an input slower than 10 s) is written to $FUZZ_DIR/findings/<target>/ and
 # makes the script fail; keep it as regressions/<target>/<name> once fixed, so that the
@@ -11,7 +11,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
 root=$(cd "$here/../.." && pwd)
-shared=${HYBRID_SHARED_DIR:-$root/../shared}
+reference=$root/tests/data/reference
 seconds=${1:?usage: tests/fuzz/run.sh SECONDS [TARGET...]}
 shift
 targets=("$@")
@@ -21,8 +21,8 @@ cxx=${CXX_FUZZ:-$(command -v clang++-14 || command -v clang++)}
 
 seed_folders() {
   case $1 in
-    dimacs) echo "$shared/cnf $here/seeds/dimacs $here/regressions/dimacs" ;;
-    *) echo "$shared/instances $here/seeds/instances $here/regressions/$1" ;;
+    dimacs) echo "$reference/cnf $here/seeds/dimacs $here/regressions/dimacs" ;;
+    *) echo "$root/examples/legged/instances $root/examples/manipulation/instances $reference/tiny $here/seeds/instances $here/regressions/$1" ;;
   esac
 }
 

@@ -15,7 +15,12 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "support/data.hpp"
+
 namespace {
+
+using test_support::instance_file;
+using test_support::reference_file;
 
 struct outcome {
     int exit_code;
@@ -51,18 +56,17 @@ outcome run(const std::string& arguments, double interrupt_after = 0) {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, report, wall};
 }
 
-/// A copy of a shared instance file with a larger grid (slow to lower and to precompute).
-std::string enlarged(const std::string& shared_file, int side) {
-    std::ifstream in(std::string(HYBRID_SHARED_DIR) + "/instances/" + shared_file);
+/// A copy of a shipped instance file with a larger grid (slow to lower and to precompute).
+std::string enlarged(const std::string& file, int side) {
+    std::ifstream in(instance_file(file));
     auto j = nlohmann::json::parse(in);
     j["width"] = side;
     j["height"] = side;
-    const std::string path = temp(std::to_string(side) + "-" + std::filesystem::path(shared_file).filename().string());
+    const std::string path = temp(std::to_string(side) + "-" + std::filesystem::path(file).filename().string());
     std::ofstream(path) << j.dump();
     return path;
 }
 
-std::string shared(const std::string& file) { return std::string(HYBRID_SHARED_DIR) + "/instances/" + file; }
 
 } // namespace
 
@@ -73,7 +77,7 @@ TEST_CASE("hybrid-plan: --timeout holds within 5 % wherever the run is", "[relia
         const char* what;
         std::string arguments;
     };
-    for (const auto& w : {where{"search (FILT enumeration)", "--instance " + shared("legged/ll-03.json") + " --strategy all=filt --mode all"},
+    for (const auto& w : {where{"search (FILT enumeration)", "--instance " + instance_file("legged/ll-03.json") + " --strategy all=filt --mode all"},
                           where{"lowering and Pre's precomputation", "--instance " + big_legged + " --strategy leg=pre --mode first"},
                           where{"batch precomputation", "--instance " + big_manipulation + " --strategy rob=pre --mode first"}}) {
         INFO(w.what);
@@ -91,7 +95,7 @@ TEST_CASE("hybrid-plan: --timeout holds within 5 % wherever the run is", "[relia
 
 TEST_CASE("hybrid-plan: SIGINT prints the statistics and exits with 130", "[reliability][limits][cli]") {
     const std::string big_legged = enlarged("legged/ll-01.json", 60);
-    for (const std::string& arguments : {"--instance " + shared("legged/ll-03.json") + " --strategy all=filt --mode all",
+    for (const std::string& arguments : {"--instance " + instance_file("legged/ll-03.json") + " --strategy all=filt --mode all",
                                          "--instance " + big_legged + " --strategy leg=pre --mode first"}) {
         INFO(arguments);
         const auto r = run(arguments, 1.0);
@@ -116,11 +120,11 @@ TEST_CASE("hybrid-plan: --memory-limit stops cleanly with partial statistics", "
 }
 
 TEST_CASE("hybrid-plan: --max-plans N gives exactly N plans when more exist", "[reliability][limits][cli]") {
-    // tm-01 has 94 feasible plans (shared/instances/tiny/expected.json).
+    // tm-01 has 94 feasible plans (tests/data/reference/tiny/expected.json).
     for (int cap : {1, 2, 17, 93}) {
         for (const char* spec : {"all=int", "all=filt", "all=repl", "leg=pre,bal=int"}) {
             if (std::string(spec).starts_with("leg")) continue;  // a legged spec: not for this instance
-            const auto r = run("--instance " + shared("tiny/tm-01.json") + " --strategy " + spec +
+            const auto r = run("--instance " + reference_file("tiny/tm-01.json") + " --strategy " + spec +
                                " --mode all --print-plans --max-plans " + std::to_string(cap));
             INFO(spec << " --max-plans " << cap);
             CHECK(r.exit_code == 0);
@@ -128,14 +132,14 @@ TEST_CASE("hybrid-plan: --max-plans N gives exactly N plans when more exist", "[
             CHECK(r.report["plan_list"].size() == static_cast<std::size_t>(cap));
         }
     }
-    const auto all = run("--instance " + shared("tiny/tm-01.json") + " --strategy all=int --mode all --max-plans 1000");
+    const auto all = run("--instance " + reference_file("tiny/tm-01.json") + " --strategy all=int --mode all --max-plans 1000");
     CHECK(all.report["plans"] == 94);
 }
 
 TEST_CASE("hybrid-plan: a failing run leaves no partial --dimacs or --render file", "[reliability][faults][cli]") {
     const std::string cnf = temp("out.cnf"), page = temp("out.html");
     // Pre refused (input space above the limit): the run fails before anything is written.
-    const auto refused = run("--instance " + shared("legged/ll-01.json") + " --strategy all=pre --mode first --dimacs " +
+    const auto refused = run("--instance " + instance_file("legged/ll-01.json") + " --strategy all=pre --mode first --dimacs " +
                              cnf + " --render " + page);
     CHECK(refused.exit_code == 1);
     CHECK_FALSE(std::filesystem::exists(cnf));
@@ -143,7 +147,7 @@ TEST_CASE("hybrid-plan: a failing run leaves no partial --dimacs or --render fil
     CHECK_FALSE(std::filesystem::exists(page));
     // A directory that does not exist: an error naming the file, no temporary left.
     const std::string missing = temp("no-such-dir") + "/out.cnf";
-    const auto unwritable = run("--instance " + shared("tiny/tl-01.json") + " --strategy all=int --mode first --dimacs " + missing);
+    const auto unwritable = run("--instance " + reference_file("tiny/tl-01.json") + " --strategy all=int --mode first --dimacs " + missing);
     CHECK(unwritable.exit_code == 1);
     CHECK_FALSE(std::filesystem::exists(missing + ".tmp"));
     // Stopped by the watchdog while the big instance is lowered: no CNF either.

@@ -10,12 +10,14 @@
 #include "legged/load.hpp"
 #include "manipulation/load.hpp"
 #include "render/render.hpp"
+#include "support/data.hpp"
 
 namespace fs = std::filesystem;
 using namespace hybrid::render;
 
 namespace {
-std::string shared(const std::string& rel) { return std::string(HYBRID_SHARED_DIR) + "/instances/" + rel; }
+using test_support::instance_file;
+using test_support::reference_file;
 
 std::size_t count_of(const std::string& text, const std::string& what) {
     std::size_t n = 0;
@@ -48,7 +50,7 @@ std::string read_text(const fs::path& p) {
 } // namespace
 
 TEST_CASE("legged: one frame per state, legs and CM where the history puts them") {
-    const auto in = legged::load_instance(shared("legged/ll-01.json"));
+    const auto in = legged::load_instance(instance_file("legged/ll-01.json"));
     hybrid::planner<legged::domain, hybrid::Interleaved<legged::leg_reach>, hybrid::Interleaved<legged::balance>> planner(in);
     const auto result = planner.solve({.mode = hybrid::mode::first});
     REQUIRE(result.plans.size() == 1);
@@ -79,7 +81,7 @@ TEST_CASE("legged: one frame per state, legs and CM where the history puts them"
 }
 
 TEST_CASE("legged: the candidates that fail a check show the failure, the feasible ones never do") {
-    const auto in = legged::load_instance(shared("tiny/tl-02.json"));
+    const auto in = legged::load_instance(reference_file("tiny/tl-02.json"));
     hybrid::planner<legged::domain> unchecked(in);
     const auto candidates = unchecked.solve({.mode = hybrid::mode::all});
     REQUIRE(candidates.plans.size() > 2);
@@ -93,7 +95,7 @@ TEST_CASE("legged: the candidates that fail a check show the failure, the feasib
 }
 
 TEST_CASE("manipulation: arms from shoulder through the elbow-up elbow to the end effector") {
-    const auto in = manipulation::load_instance(shared("tiny/tm-01.json"));
+    const auto in = manipulation::load_instance(reference_file("tiny/tm-01.json"));
     hybrid::planner<manipulation::domain> unchecked(in);
     const auto candidates = unchecked.solve({.mode = hybrid::mode::all});
     REQUIRE(!candidates.plans.empty());
@@ -121,7 +123,7 @@ TEST_CASE("manipulation: arms from shoulder through the elbow-up elbow to the en
 }
 
 TEST_CASE("the page is self-contained, with one frame per state") {
-    const auto in = manipulation::load_instance(shared("tiny/tm-02.json"));
+    const auto in = manipulation::load_instance(reference_file("tiny/tm-02.json"));
     hybrid::planner<manipulation::domain, hybrid::Pre<manipulation::robots_check>, hybrid::Pre<manipulation::payload_check>>
         planner(in);
     const auto p = planner.solve({.mode = hybrid::mode::first}).plans.at(0);
@@ -141,7 +143,7 @@ TEST_CASE("the page is self-contained, with one frame per state") {
 }
 
 TEST_CASE("write_rendering: the page, or one SVG file per state, written whole") {
-    const auto in = legged::load_instance(shared("tiny/tl-01.json"));
+    const auto in = legged::load_instance(reference_file("tiny/tl-01.json"));
     hybrid::planner<legged::domain, hybrid::Pre<legged::leg_reach>, hybrid::Interleaved<legged::balance>> planner(in);
     const auto p = planner.solve({.mode = hybrid::mode::first}).plans.at(0);
     const fs::path dir = fs::path(HYBRID_BINARY_DIR) / "tests" / "render" / "write_rendering";
@@ -166,7 +168,7 @@ TEST_CASE("write_rendering: the page, or one SVG file per state, written whole")
 }
 
 TEST_CASE("a plan the simulator refuses is an error naming why") {
-    const auto in = legged::load_instance(shared("tiny/tl-01.json"));
+    const auto in = legged::load_instance(reference_file("tiny/tl-01.json"));
     hybrid::planner<legged::domain> planner(in);
     hybrid::plan empty_step{{{}, {}}};
     CHECK_THROWS_WITH(render_html(in, planner.problem(), empty_step), Catch::Contains("step 0: the step has no action"));

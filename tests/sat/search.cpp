@@ -13,7 +13,7 @@
 using namespace sat_test;
 
 TEST_CASE("the CNF corpus gives the expected answers", "[sat][search]") {
-    const std::filesystem::path dir = std::filesystem::path(HYBRID_SHARED_DIR) / "cnf";
+    const std::filesystem::path dir = std::filesystem::path(HYBRID_REFERENCE_DIR) / "cnf";
     std::ifstream expected_file(dir / "expected.json");
     REQUIRE(expected_file);
     const auto expected = nlohmann::json::parse(expected_file);

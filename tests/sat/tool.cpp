@@ -27,7 +27,7 @@ run_result run(const std::string& arguments) {
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
 
-std::string cnf_file(const std::string& name) { return std::string(HYBRID_SHARED_DIR) + "/cnf/" + name; }
+std::string cnf_file(const std::string& name) { return std::string(HYBRID_REFERENCE_DIR) + "/cnf/" + name; }
 
 std::string write_temp(const std::string& name, const std::string& text) {
     const auto p = std::filesystem::temp_directory_path() / name;

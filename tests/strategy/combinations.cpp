@@ -58,15 +58,15 @@ void check_tiny_legged(const std::string& f) {
 // tl-01 and tl-03 (tens of candidates) run by default; the others (hundreds
 // of candidates, and Pre on a 4x4 L_bal space of 2^24 inputs) take minutes.
 TEST_CASE("every combination on the tiny legged instances tl-01, tl-03") {
-    for (const char* name : {"tl-01", "tl-03"}) check_tiny_legged(test_support::shared(std::string("instances/tiny/") + name + ".json"));
+    for (const char* name : {"tl-01", "tl-03"}) check_tiny_legged(test_support::reference_file(std::string("tiny/") + name + ".json"));
 }
 
 TEST_CASE("every combination on the tiny legged instances tl-02, tl-04, tl-05", "[.slow]") {
-    for (const char* name : {"tl-02", "tl-04", "tl-05"}) check_tiny_legged(test_support::shared(std::string("instances/tiny/") + name + ".json"));
+    for (const char* name : {"tl-02", "tl-04", "tl-05"}) check_tiny_legged(test_support::reference_file(std::string("tiny/") + name + ".json"));
 }
 
 TEST_CASE("every combination on the tiny manipulation instances") {
-    for (const auto& f : test_support::instance_files("tiny", "manipulation")) {
+    for (const auto& f : test_support::instance_files(test_support::reference_file("tiny"), "manipulation")) {
         CAPTURE(f);
         auto [feasible, candidates] = check_all_combinations<manipulation::domain>(manipulation::load_instance(f));
         CHECK(feasible == expected(f).at("plans").get<std::uint64_t>());

@@ -13,7 +13,8 @@
 
 using namespace hybrid;
 using test_support::run_spec;
-using test_support::shared;
+using test_support::instance_file;
+using test_support::reference_file;
 
 namespace {
 const std::vector<std::string> post_checked = {"all=filt", "all=repl", "all=repl-inc", "all=repl-batch"};
@@ -54,8 +55,8 @@ template <class D> std::uint64_t check_refutations(const typename D::instance& i
 
 TEST_CASE("Replan and Filter: each refutation is violated by its candidate") {
     toy::instance toy{.cells = 3, .horizon = 5, .max_on = 2, .forbidden = 1};
-    auto legged_in = legged::load_instance(shared("instances/tiny/tl-02.json"));
-    auto manip_in = manipulation::load_instance(shared("instances/tiny/tm-01.json"));
+    auto legged_in = legged::load_instance(reference_file("tiny/tl-02.json"));
+    auto manip_in = manipulation::load_instance(reference_file("tiny/tm-01.json"));
     for (const auto& spec : post_checked) {
         CAPTURE(spec);
         CHECK(check_refutations<toy::domain>(toy, spec) > 0);
@@ -82,7 +83,7 @@ TEST_CASE("a check that throws stops the run with a check_error naming the check
 }
 
 TEST_CASE("FIRST returns exactly one plan; ALL stops at max_plans exactly") {
-    auto in = manipulation::load_instance(shared("instances/tiny/tm-01.json"));  // 94 feasible plans
+    auto in = manipulation::load_instance(reference_file("tiny/tm-01.json"));  // 94 feasible plans
     for (const char* spec : {"all=pre", "all=int", "all=int-la", "all=filt", "all=repl", "all=repl-inc", "all=repl-batch",
                              "rob=pre,pay=int", "rob=filt,pay=repl"}) {
         CAPTURE(spec);
@@ -98,14 +99,14 @@ TEST_CASE("FIRST returns exactly one plan; ALL stops at max_plans exactly") {
             CHECK(all.invalid.empty());
         }
     }
-    auto none = run_spec<manipulation::domain>(manipulation::load_instance(shared("instances/tiny/tm-02.json")), "all=int",
+    auto none = run_spec<manipulation::domain>(manipulation::load_instance(reference_file("tiny/tm-02.json")), "all=int",
                                                {.mode = mode::first, .makespan = 1});
     CHECK(none.plans.empty());
     CHECK(none.stats.time_first == -1);
 }
 
 TEST_CASE("a timeout returns partial statistics") {
-    auto in = legged::load_instance(shared("instances/legged/ll-05.json"));
+    auto in = legged::load_instance(instance_file("legged/ll-05.json"));
     for (const char* spec : {"all=filt", "leg=pre,bal=int"}) {
         CAPTURE(spec);
         auto r = run_spec<legged::domain>(in, spec, {.mode = mode::all, .timeout = 0.5});
@@ -114,13 +115,13 @@ TEST_CASE("a timeout returns partial statistics") {
         CHECK(r.stats.plans == r.plans.size());
         CHECK(r.invalid.empty());
     }
-    auto quick = run_spec<legged::domain>(legged::load_instance(shared("instances/legged/ll-01.json")), "leg=pre,bal=int",
+    auto quick = run_spec<legged::domain>(legged::load_instance(instance_file("legged/ll-01.json")), "leg=pre,bal=int",
                                           {.mode = mode::all, .timeout = 60});
     CHECK_FALSE(quick.stats.timed_out);
 }
 
 TEST_CASE("Pre on an input space too large is refused with usage_error") {
-    auto in = legged::load_instance(shared("instances/tiny/tl-01.json"));
+    auto in = legged::load_instance(reference_file("tiny/tl-01.json"));
     CHECK_THROWS_WITH(run_spec<legged::domain>(in, "leg=int,bal=pre", {}), Catch::StartsWith("Pre on check 'bal'"));
     CHECK_THROWS_AS(run_spec<legged::domain>(in, "all=pre", {}), usage_error);
     CHECK_NOTHROW(run_spec<legged::domain>(in, "leg=pre,bal=int", {}));

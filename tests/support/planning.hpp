@@ -1,10 +1,11 @@
 #pragma once
-// Helpers for the planning tests: the shared instance files and their
+// Helpers for the planning tests: the shipped instance files and their
 // reference counts, and running one strategy spec on a domain through the
 // run-time dispatch (dispatch.hpp), with the plans as canonical strings.
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -12,19 +13,19 @@
 
 #include <hybrid/dispatch.hpp>
 
-namespace test_support {
+#include "data.hpp"
 
-inline std::string shared(const std::string& relative) { return std::string(HYBRID_SHARED_DIR) + "/" + relative; }
+namespace test_support {
 
 inline nlohmann::json read_json(const std::string& path) {
     std::ifstream in(path);
     return nlohmann::json::parse(in);
 }
 
-/// The instance files of a folder of shared/instances whose `domain` is `domain`, sorted.
+/// The instance files of `folder` whose `domain` is `domain`, sorted.
 inline std::vector<std::string> instance_files(const std::string& folder, const std::string& domain) {
     std::vector<std::string> files;
-    for (const auto& e : std::filesystem::directory_iterator(shared("instances/" + folder))) {
+    for (const auto& e : std::filesystem::directory_iterator(folder)) {
         if (e.path().extension() != ".json" || e.path().filename() == "expected.json") continue;
         if (read_json(e.path().string()).value("domain", "") == domain) files.push_back(e.path().string());
     }
@@ -34,13 +35,14 @@ inline std::vector<std::string> instance_files(const std::string& folder, const 
 
 inline std::string stem(const std::string& path) { return std::filesystem::path(path).stem().string(); }
 
-/// The reference entry of an instance: instances/<folder>/expected.json, or
-/// instances/expected.json for the public folders.
+/// The reference entry of a shipped instance, by its name: expected.json (the
+/// public instances), slack/expected.json or tiny/expected.json.
 inline nlohmann::json expected(const std::string& path) {
-    auto dir = std::filesystem::path(path).parent_path();
-    auto local = dir / "expected.json";
-    auto file = std::filesystem::exists(local) ? local : dir.parent_path() / "expected.json";
-    return read_json(file.string()).at(stem(path));
+    for (const char* file : {"expected.json", "slack/expected.json", "tiny/expected.json"}) {
+        auto entries = read_json(reference_file(file));
+        if (entries.contains(stem(path))) return entries.at(stem(path));
+    }
+    throw std::runtime_error("no reference entry for " + path);
 }
 
 /// What one run gives, with the plans as canonical strings.

@@ -23,20 +23,20 @@ int minisat(const std::string& cnf) {
 } // namespace
 
 TEST_CASE("hybrid-plan --dimacs writes the CNF at the makespan, Pre's constraints included", "[tools][hybrid-plan]") {
-    std::string ll01 = slurp(shared("instances/legged/ll-01.json"));
+    std::string ll01 = slurp(instance_file("legged/ll-01.json"));
     ll01.replace(ll01.find("\"horizon\": 5"), 12, "\"horizon\": 2");
     const std::string ll01_h2 = write_temp("dimacs-ll-01-h2.json", ll01);
     struct run_case {
         std::string instance, spec;
     };
     const run_case cases[] = {
-        {shared("instances/tiny/tl-01.json"), "all=none"},
-        {shared("instances/tiny/tl-01.json"), "leg=pre"},
-        {shared("instances/legged/ll-01.json"), "leg=pre"},
+        {reference_file("tiny/tl-01.json"), "all=none"},
+        {reference_file("tiny/tl-01.json"), "leg=pre"},
+        {instance_file("legged/ll-01.json"), "leg=pre"},
         {ll01_h2, "all=none"},  // a candidate exists at makespan 2 ...
         {ll01_h2, "leg=pre"},   // ... but none passes L_leg: Pre's clauses are in the CNF
-        {shared("instances/manipulation/rm-01.json"), "all=pre"},
-        {shared("instances/tiny/tm-02.json"), "rob=pre"},
+        {instance_file("manipulation/rm-01.json"), "all=pre"},
+        {reference_file("tiny/tm-02.json"), "rob=pre"},
     };
     std::set<int> verdicts;
     for (const auto& [instance, spec] : cases) {

@@ -1,5 +1,5 @@
 // hybrid-plan --dump-check: the check tables equal the reference tables of
-// shared/instances/tables, line for line.
+// tests/data/reference/tables, line for line.
 #include <catch2/catch.hpp>
 
 #include <sstream>
@@ -32,10 +32,10 @@ TEST_CASE("hybrid-plan --dump-check prints the reference tables", "[tools][hybri
                                               table{"manipulation/rm-01.json", "rob", "rob_rm-01.txt"},
                                               table{"manipulation/rm-01.json", "pay", "pay_rm-01.txt"}}) {
         INFO(instance << " --dump-check " << check);
-        const run_result r = run("--instance " + shared("instances/") + instance + " --dump-check " + check);
+        const run_result r = run("--instance " + instance_file(instance) + " --dump-check " + check);
         CHECK(r.exit_code == 0);
         CHECK(r.err.empty());
-        const std::string expected = slurp(shared("instances/tables/") + reference);
+        const std::string expected = slurp(reference_file(std::string("tables/") + reference));
         REQUIRE(!expected.empty());
         CHECK(first_difference(r.out, expected) == "");
         CHECK(r.out.size() == expected.size());

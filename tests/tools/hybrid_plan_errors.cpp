@@ -8,7 +8,7 @@ using namespace tool_test;
 
 namespace {
 
-const std::string ll01 = shared("instances/legged/ll-01.json");
+const std::string ll01 = instance_file("legged/ll-01.json");
 const std::string plan_ll01 = "--instance " + ll01 + " --strategy all=int --mode first ";
 
 /// The run fails with exit code 1, prints nothing on stdout, and its message contains `what`.
@@ -70,7 +70,7 @@ TEST_CASE("hybrid-plan refuses each flag's bad values, naming the flag", "[tools
     check_refused("--instance " + ll01 + " --dump-check", "--dump-check needs a value");
     check_refused("--instance " + ll01 + " --dump-check arm", "--dump-check: the domain has no check 'arm' (its checks: leg, bal)");
     check_refused("--instance " + ll01 + " --dump-check bal", "--dump-check: check 'bal' is not a two-cell check");
-    check_refused("--instance " + shared("instances/manipulation/rm-01.json") + " --dump-check leg",
+    check_refused("--instance " + instance_file("manipulation/rm-01.json") + " --dump-check leg",
                   "--dump-check: the domain has no check 'leg' (its checks: rob, pay)");
 
     check_refused(plan_ll01 + "--frobnicate", "unknown option '--frobnicate'");

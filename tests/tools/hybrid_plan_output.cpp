@@ -32,7 +32,7 @@ std::set<std::string> plan_set(const json& j) {
 } // namespace
 
 TEST_CASE("hybrid-plan prints one JSON object with every statistics field", "[tools][hybrid-plan]") {
-    const json j = run_json("--instance " + shared("instances/legged/ll-01.json") + " --strategy leg=pre,bal=int --mode first");
+    const json j = run_json("--instance " + instance_file("legged/ll-01.json") + " --strategy leg=pre,bal=int --mode first");
     CHECK(j.at("instance") == "ll-01");
     CHECK(j.at("strategy") == "leg=pre,bal=int");
     CHECK(j.at("mode") == "first");
@@ -56,14 +56,14 @@ TEST_CASE("hybrid-plan prints one JSON object with every statistics field", "[to
 }
 
 TEST_CASE("hybrid-plan spells out the strategy of every check", "[tools][hybrid-plan]") {
-    const json j = run_json("--instance " + shared("instances/manipulation/rm-01.json") + " --strategy all=int-la --mode first");
+    const json j = run_json("--instance " + instance_file("manipulation/rm-01.json") + " --strategy all=int-la --mode first");
     CHECK(j.at("strategy") == "rob=int-la,pay=int-la");
     CHECK(j.at("checks").at("pay").at("strategy") == "int-la");
 }
 
 TEST_CASE("hybrid-plan --print-plans: the plans of tl-01 are the same under every strategy", "[tools][hybrid-plan]") {
-    const std::string tl01 = shared("instances/tiny/tl-01.json");
-    const json expected = json::parse(slurp(shared("instances/tiny/expected.json"))).at("tl-01");
+    const std::string tl01 = reference_file("tiny/tl-01.json");
+    const json expected = json::parse(slurp(reference_file("tiny/expected.json"))).at("tl-01");
     const json reference = run_json("--instance " + tl01 + " --strategy all=int --mode all --print-plans");
     const std::set<std::string> plans = plan_set(reference);
     CHECK(plans.size() == expected.at("plans").get<std::size_t>());
@@ -80,9 +80,9 @@ TEST_CASE("hybrid-plan --print-plans: the plans of tl-01 are the same under ever
 }
 
 TEST_CASE("hybrid-plan --max-plans caps ALL, and time_first is null without a plan", "[tools][hybrid-plan]") {
-    const std::string tl01 = shared("instances/tiny/tl-01.json");
+    const std::string tl01 = reference_file("tiny/tl-01.json");
     CHECK(run_json("--instance " + tl01 + " --strategy all=int --mode all --max-plans 3").at("plans") == 3);
-    std::string text = slurp(shared("instances/legged/ll-01.json"));
+    std::string text = slurp(instance_file("legged/ll-01.json"));
     text.replace(text.find("\"horizon\": 5"), 12, "\"horizon\": 2");
     const json none = run_json("--instance " + write_temp("ll-01-h2.json", text) + " --strategy all=int --mode first --print-plans");
     CHECK(none.at("plans") == 0);
@@ -91,18 +91,18 @@ TEST_CASE("hybrid-plan --max-plans caps ALL, and time_first is null without a pl
 }
 
 TEST_CASE("hybrid-plan --incremental finds the smallest makespan", "[tools][hybrid-plan]") {
-    const json j = run_json("--instance " + shared("instances/legged/ll-01.json") +
+    const json j = run_json("--instance " + instance_file("legged/ll-01.json") +
                             " --strategy leg=pre,bal=int --mode first --incremental 8");
     CHECK(j.at("horizon") == 5);
     CHECK(j.at("plans") == 1);
-    const json too_short = run_json("--instance " + shared("instances/legged/ll-01.json") +
+    const json too_short = run_json("--instance " + instance_file("legged/ll-01.json") +
                                     " --strategy leg=pre,bal=int --mode first --incremental 3");
     CHECK(too_short.at("plans") == 0);
     CHECK(too_short.at("horizon").is_null());
 }
 
 TEST_CASE("hybrid-plan --timeout stops a long run with exit code 3", "[tools][hybrid-plan]") {
-    const json j = run_json("--instance " + shared("instances/legged/ll-02.json") + " --strategy all=filt --mode all --timeout 0.5",
+    const json j = run_json("--instance " + instance_file("legged/ll-02.json") + " --strategy all=filt --mode all --timeout 0.5",
                             3);
     CHECK(j.at("timed_out") == true);
     CHECK(j.at("time_all").get<double>() < 5);

@@ -11,6 +11,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "support/data.hpp"
+
 namespace tool_test {
 
 struct run_result {
@@ -44,6 +46,7 @@ inline std::string write_temp(const std::string& name, const std::string& text) 
     return p.string();
 }
 
-inline std::string shared(const std::string& path) { return std::string(HYBRID_SHARED_DIR) + "/" + path; }
+using test_support::instance_file;
+using test_support::reference_file;
 
 } // namespace tool_test

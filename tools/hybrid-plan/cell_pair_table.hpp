@@ -1,6 +1,6 @@
 #pragma once
 // --dump-check: a two-cell check's whole input table, in the format of
-// shared/instances/tables/README.md: `x0 y0 x1 y1 0|1`, lexicographic order of
+// tests/data/reference/tables/README.md: `x0 y0 x1 y1 0|1`, lexicographic order of
 // (x0, y0, x1, y1), every pair of cells of a width x height grid included.
 #include <ostream>
 #include <string>

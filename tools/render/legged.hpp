@@ -1,5 +1,5 @@
 #pragma once
-// Draws a legged-locomotion plan (shared/domains/legged.md): the grid with its
+// Draws a legged-locomotion plan (docs/domains/legged.md): the grid with its
 // blocked cells and the goal; per state the legs (filled when grounded), the
 // support polygon of the grounded legs (green when the CM is strictly inside,
 // red when not), the body lines from the CM to the feet, the CM and the

@@ -1,5 +1,5 @@
 #pragma once
-// Draws a robotic-manipulation plan (shared/domains/manipulation.md) seen from
+// Draws a robotic-manipulation plan (docs/domains/manipulation.md) seen from
 // above: the table cells, the blocked cells, the obstacles (capsules projected
 // on the table) and the rods' goal cells; per state each arm from its shoulder
 // through the elbow to the end effector (elbow-up inverse kinematics, as L_rob

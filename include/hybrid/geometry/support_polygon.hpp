@@ -1,7 +1,7 @@
 #pragma once
 // Strict support-polygon test with Boost.Geometry: is a point strictly inside the
 // convex hull of a set of 2-D points (the grounded feet)? Used by the legged domain's
-// L_bal (shared/domains/legged.md).
+// L_bal (docs/domains/legged.md).
 #include <array>
 #include <cstddef>
 #include <span>

@@ -2,7 +2,7 @@
 // Planar two-link inverse kinematics, elbow up: the elbow of an arm with a spherical
 // shoulder, placed in the vertical plane through the shoulder and the target, on the
 // upper side of the shoulder–target line. This is the construction of the
-// manipulation domain (shared/domains/manipulation.md, L_rob): the elbow lies on the
+// manipulation domain (docs/domains/manipulation.md, L_rob): the elbow lies on the
 // circle where the sphere of radius upper_arm around S meets the sphere of radius
 // forearm around P (intersection of two circles in that plane).
 #include <algorithm>
