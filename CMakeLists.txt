@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(hybrid VERSION 0.1.0 LANGUAGES CXX)
+project(hybrid VERSION 0.2.0 LANGUAGES CXX)
 
 # Only build tests, tools and examples when hybrid is the top-level project,
 # so that add_subdirectory(hybrid) in a user's tree adds nothing but the target.
@@ -19,8 +19,11 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 add_library(hybrid INTERFACE)
 add_library(hybrid::hybrid ALIAS hybrid)
 target_compile_features(hybrid INTERFACE cxx_std_20)
+# hybrid/version.hpp is generated from project(VERSION) into the build tree.
+configure_file(cmake/version.hpp.in ${CMAKE_CURRENT_BINARY_DIR}/include/hybrid/version.hpp @ONLY)
 target_include_directories(hybrid INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(hybrid INTERFACE Boost::headers Eigen3::Eigen)
 
@@ -40,6 +43,7 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT library)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/include/hybrid/version.hpp DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/hybrid COMPONENT library)
 install(TARGETS hybrid EXPORT hybridTargets COMPONENT library)
 install(EXPORT hybridTargets NAMESPACE hybrid:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/hybrid COMPONENT library)
 if(TARGET hybrid_tools)  # find_package(hybrid COMPONENTS tools)

@@ -9,6 +9,7 @@ if(HYBRID_CONSUMER_MODE STREQUAL "find_package")
   message(STATUS "hybrid ${hybrid_VERSION} from ${hybrid_DIR}")
 elseif(HYBRID_CONSUMER_MODE STREQUAL "add_subdirectory")
   add_subdirectory(${HYBRID_SOURCE_DIR} hybrid)
+  get_directory_property(hybrid_VERSION DIRECTORY ${HYBRID_SOURCE_DIR} DEFINITION hybrid_VERSION)
   # As a subproject, hybrid adds its library target and nothing else.
   foreach(target hybrid_dev hybrid_catch_main)
     if(TARGET ${target})
@@ -22,3 +23,5 @@ endif()
 add_executable(hybrid_consumer main.cpp)
 target_link_libraries(hybrid_consumer PRIVATE hybrid::hybrid)
 target_compile_options(hybrid_consumer PRIVATE -Wall -Wextra -Werror)
+# hybrid/version.hpp must say the version CMake knows the package by.
+target_compile_definitions(hybrid_consumer PRIVATE EXPECTED_HYBRID_VERSION="${hybrid_VERSION}")
