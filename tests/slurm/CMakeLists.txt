@@ -2,6 +2,6 @@
 # skips, with the reason, where slurm-wlm and munge are not installed or cannot run.
 if(TARGET hybrid-bench)
   add_test(NAME slurm_sweep
-    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh $<TARGET_FILE:hybrid-bench> ${HYBRID_SHARED_DIR}/instances/tiny)
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/sweep.sh $<TARGET_FILE:hybrid-bench> ${HYBRID_REFERENCE_DIR}/tiny)
   set_tests_properties(slurm_sweep PROPERTIES LABELS slurm SKIP_RETURN_CODE 77 TIMEOUT 600)
 endif()
