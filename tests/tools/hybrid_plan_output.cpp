@@ -109,7 +109,7 @@ TEST_CASE("hybrid-plan --timeout stops a long run with exit code 3", "[tools][hy
 }
 
 TEST_CASE("hybrid-plan --explain prints the first plan's history on stderr", "[tools][hybrid-plan]") {
-    const std::string args = "--instance " + shared("instances/legged/ll-01.json") + " --strategy leg=pre,bal=int --mode first --explain";
+    const std::string args = "--instance " + instance_file("legged/ll-01.json") + " --strategy leg=pre,bal=int --mode first --explain";
     const run_result r = run(args);
     INFO("stderr: " << r.err);
     CHECK(r.exit_code == 0);
