@@ -21,6 +21,9 @@
 #include "../model/ground.hpp"
 #include "../model/plan.hpp"
 #include "cardinality.hpp"
+#include "../detail/gcc_false_positives.hpp"
+
+HYBRID_GCC_FALSE_POSITIVES_OFF
 
 namespace hybrid::encode {
 
@@ -212,3 +215,5 @@ private:
 };
 
 } // namespace hybrid::encode
+
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -14,6 +14,9 @@
 #include "domain.hpp"
 #include "ground.hpp"
 #include "objects.hpp"
+#include "../detail/gcc_false_positives.hpp"
+
+HYBRID_GCC_FALSE_POSITIVES_OFF
 
 namespace hybrid::model {
 
@@ -324,3 +327,5 @@ private:
 #undef HYBRID_REQUIRE_ACTION
 
 } // namespace hybrid::model
+
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -11,6 +11,9 @@
 
 #include "evaluate.hpp"
 #include "simulate.hpp"
+#include "../detail/gcc_false_positives.hpp"
+
+HYBRID_GCC_FALSE_POSITIVES_OFF
 
 namespace hybrid::model {
 
@@ -105,3 +108,5 @@ std::optional<std::string> explain_plan(std::ostream& out, const typename D::ins
 }
 
 } // namespace hybrid::model
+
+HYBRID_GCC_FALSE_POSITIVES_ON

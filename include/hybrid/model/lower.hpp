@@ -8,6 +8,9 @@
 #include <utility>
 
 #include "context.hpp"
+#include "../detail/gcc_false_positives.hpp"
+
+HYBRID_GCC_FALSE_POSITIVES_OFF
 
 namespace hybrid::model {
 
@@ -202,3 +205,5 @@ template <class D> ground_problem detail::lower_checked(const typename D::instan
 }
 
 } // namespace hybrid::model
+
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -13,6 +13,9 @@
 
 #include "../error.hpp"
 #include "ground.hpp"
+#include "../detail/gcc_false_positives.hpp"
+
+HYBRID_GCC_FALSE_POSITIVES_OFF
 
 namespace hybrid {
 
@@ -89,3 +92,5 @@ inline plan parse_plan(const model::ground_problem& g, std::string_view text, in
 }
 
 } // namespace hybrid
+
+HYBRID_GCC_FALSE_POSITIVES_ON

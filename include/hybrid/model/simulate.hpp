@@ -9,6 +9,9 @@
 
 #include "ground.hpp"
 #include "plan.hpp"
+#include "../detail/gcc_false_positives.hpp"
+
+HYBRID_GCC_FALSE_POSITIVES_OFF
 
 namespace hybrid::model {
 
@@ -143,3 +146,5 @@ private:
 };
 
 } // namespace hybrid::model
+
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -7,6 +7,9 @@
 
 #include "evaluate.hpp"
 #include "simulate.hpp"
+#include "../detail/gcc_false_positives.hpp"
+
+HYBRID_GCC_FALSE_POSITIVES_OFF
 
 namespace hybrid::model {
 
@@ -32,3 +35,5 @@ std::optional<std::string> validate(const typename D::instance& in, const ground
 }
 
 } // namespace hybrid::model
+
+HYBRID_GCC_FALSE_POSITIVES_ON

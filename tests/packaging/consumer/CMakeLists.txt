@@ -25,3 +25,9 @@ target_link_libraries(hybrid_consumer PRIVATE hybrid::hybrid)
 target_compile_options(hybrid_consumer PRIVATE -Wall -Wextra -Werror)
 # hybrid/version.hpp must say the version CMake knows the package by.
 target_compile_definitions(hybrid_consumer PRIVATE EXPECTED_HYBRID_VERSION="${hybrid_VERSION}")
+
+# A domain of the user's own, built with warnings as errors (the library's headers
+# must stay quiet about their own code).
+add_executable(hybrid_consumer_warnings warnings.cpp)
+target_link_libraries(hybrid_consumer_warnings PRIVATE hybrid::hybrid)
+target_compile_options(hybrid_consumer_warnings PRIVATE -Wall -Wextra -Werror)
