@@ -119,3 +119,18 @@ TEST_CASE("hybrid-plan --explain prints the first plan's history on stderr", "[t
                           Catch::Contains("\nS5: ") && Catch::Contains("goal: holds in S5\nfeasible\n"));
     CHECK_THAT(r.err, !Catch::Contains("FAILS"));
 }
+
+TEST_CASE("hybrid-plan --portfolio: its first plan is one of the instance's plans", "[tools][hybrid-plan]") {
+    const std::string tl01 = reference_file("tiny/tl-01.json");
+    const std::set<std::string> plans = plan_set(run_json("--instance " + tl01 + " --strategy all=int --mode all --print-plans"));
+    for (const char* spec : {"all=int", "leg=pre,bal=repl"}) {
+        INFO(spec);
+        const json j = run_json("--instance " + tl01 + " --strategy " + spec + " --mode first --print-plans --portfolio 3");
+        CHECK(j.at("plans") == 1);
+        REQUIRE(j.at("plan_list").size() == 1);
+        CHECK(plans.count(j.at("plan_list").at(0).get<std::string>()) == 1);
+        CHECK(j.at("portfolio").at("members") == 3);
+        CHECK(j.at("portfolio").at("winner").get<int>() < 3);
+    }
+    CHECK(run("--instance " + tl01 + " --strategy all=int --mode all --portfolio 2").exit_code == 1);
+}

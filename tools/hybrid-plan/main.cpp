@@ -44,6 +44,9 @@ and horizon.
                       statistics say "memory_out": true and the exit code is 4
   --incremental MAX   search the smallest makespan in 0..MAX, reported as horizon
                       (default: the instance's horizon)
+  --portfolio N       --mode first only: N SAT configurations (restarts, phase, seed)
+                      search at once, one thread each; the first answer wins
+                      (reported as "portfolio": {"members", "winner"})
   --print-plans       add "plan_list", the feasible plans in canonical form
   --dimacs OUT        write the CNF at the instance's horizon (Pre's constraints
                       included, other checks left out) to OUT, then plan as usual
@@ -116,6 +119,9 @@ request parse_command_line(int argc, char** argv) {
             if (r.options.incremental_max < 0)
                 fail("--incremental expects a makespan (a non-negative integer), not " +
                      std::to_string(r.options.incremental_max));
+        } else if (flag == "--portfolio") {
+            r.portfolio = parse_number<unsigned>(flag, value(), "a number of configurations (>= 1)");
+            if (r.portfolio == 0) fail("--portfolio expects a number of configurations (>= 1), not 0");
         } else if (flag == "--print-plans") {
             r.print_plans = true;
         } else if (flag == "--dimacs") {
@@ -136,6 +142,7 @@ request parse_command_line(int argc, char** argv) {
     if (!r.dump_check) {
         if (r.strategy.empty()) fail("--strategy SPEC is required (e.g. --strategy all=int)");
         if (!has_mode) fail("--mode first|all is required");
+        if (r.portfolio > 1 && r.options.mode != hybrid::mode::first) fail("--portfolio needs --mode first");
     }
     return r;
 }

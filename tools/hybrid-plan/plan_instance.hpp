@@ -11,6 +11,7 @@
 #include <hybrid/dispatch.hpp>
 #include <hybrid/model/explain.hpp>
 #include <hybrid/plan.hpp>
+#include <hybrid/portfolio.hpp>
 #include <hybrid_tools/peak_rss.hpp>
 
 #include "json_output.hpp"
@@ -67,7 +68,15 @@ template <class D> int plan_instance(const typename D::instance& in, const reque
     return hybrid::with_planner<D>(choices, [&]<class P>(P*) {
         const P planner(in);
         if (r.dimacs_path) write_dimacs_file(planner, *r.dimacs_path, r.options);
-        hybrid::solve_result result = planner.solve(r.options);
+        std::size_t winner = 0;
+        hybrid::solve_result result;
+        if (r.portfolio > 1) {
+            auto raced = hybrid::solve_portfolio([&](const hybrid::solve_options& o) { return planner.solve(o); }, r.options,
+                                                 hybrid::portfolio_configs(r.portfolio, r.options.sat));
+            result = std::move(raced.result), winner = raced.winner;
+        } else {
+            result = planner.solve(r.options);
+        }
         result.stats.peak_rss_mb = hybrid::tools::peak_rss_mb();
         if (r.explain) {
             if (result.plans.empty()) std::cerr << "hybrid-plan: --explain: no feasible plan to explain\n";
@@ -91,6 +100,7 @@ template <class D> int plan_instance(const typename D::instance& in, const reque
         // Incrementally, the horizon is the smallest makespan with a plan: none without one.
         out["horizon"] = incremental && result.stats.plans == 0 ? json_object() : json_object(result.stats.horizon);
         write_statistics(out, result.stats);
+        if (r.portfolio > 1) out["portfolio"] = {{"members", r.portfolio}, {"winner", winner}};
         // An interrupt stops the search like the time limit does; the report tells them apart.
         const bool interrupted = guard.interrupted();
         if (interrupted) out["timed_out"] = false;

@@ -26,6 +26,7 @@ struct request {
     std::uint64_t memory_limit_mb = 0;        ///< --memory-limit MB, 0 = none
     std::optional<std::string> render_path;   ///< --render FILE.html|FILE.svg: draw the first plan found
     bool explain = false;                     ///< --explain: the first plan's history on stderr
+    unsigned portfolio = 1;                   ///< --portfolio N: N SAT configurations race (hybrid/portfolio.hpp)
 };
 
 /// Per-domain entry points, one translation unit each (legged.cpp,

@@ -1,0 +1,1 @@
+hybrid_add_test(portfolio_race race.cpp)
