@@ -8,8 +8,8 @@ build=${1:?usage: measure-jobs.sh BUILD_DIR OUT_DIR [REPS]}
 out=${2:?usage: measure-jobs.sh BUILD_DIR OUT_DIR [REPS]}
 reps=${3:-3}
 bench=$build/tools/hybrid-bench
-instances=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../shared/instances" && pwd)
-sweep=(--instances "$instances/legged" --domain legged --configs INT,PRE+INT --timeout 10 --memory-limit 4096)
+instances=$(cd "$(dirname "${BASH_SOURCE[0]}")/../examples/legged/instances" && pwd)
+sweep=(--instances "$instances" --domain legged --configs INT,PRE+INT --timeout 10 --memory-limit 4096)
 
 now() { date +%s.%N; }
 walls=()

@@ -10,11 +10,11 @@ set -euo pipefail
 build=${1:?usage: measure-portfolio.sh BUILD_DIR [N [REPS [TIMEOUT]]]}
 members=${2:-2} reps=${3:-3} timeout=${4:-60}
 tool=$build/tools/hybrid-plan
-instances=$(cd "$(dirname "${BASH_SOURCE[0]}")/../../shared/instances" && pwd)
+examples=$(cd "$(dirname "${BASH_SOURCE[0]}")/../examples" && pwd)
 
 runs=()
-for i in 01 02 03 04 05 06; do runs+=("legged/ll-$i all=int"); done
-for i in 01 02 03 04 05; do runs+=("manipulation/rm-$i all=int" "manipulation/rm-$i all=repl"); done
+for i in 01 02 03 04 05 06; do runs+=("legged/instances/ll-$i all=int"); done
+for i in 01 02 03 04 05; do runs+=("manipulation/instances/rm-$i all=int" "manipulation/instances/rm-$i all=repl"); done
 
 field() { sed -n "s/^ *\"$1\": \([^,]*\),\{0,1\}$/\1/p" <<<"$2" | head -1; }
 median() { tr ' ' '\n' | sort -g | awk '{ v[NR] = $1 } END { print (NR % 2) ? v[(NR + 1) / 2] : (v[NR / 2] + v[NR / 2 + 1]) / 2 }'; }
@@ -28,13 +28,13 @@ for run in "${runs[@]}"; do
   single_wall=() single_first=() port_wall=() port_first=() winners=() plans='' single_conflicts=() port_conflicts=()
   for ((k = 0; k < reps; ++k)); do
     t0=$(now)
-    out=$("$tool" --instance "$instances/$instance.json" --strategy "$spec" --mode first --timeout "$timeout" 2>/dev/null || true)
+    out=$("$tool" --instance "$examples/$instance.json" --strategy "$spec" --mode first --timeout "$timeout" 2>/dev/null || true)
     single_wall+=("$(awk -v a="$t0" -v b="$(now)" 'BEGIN { print b - a }')")
     single_first+=("$(field time_first "$out")")
     plans=$(field plans "$out")
     single_conflicts+=("$(field conflicts "$out")")
     t0=$(now)
-    out=$("$tool" --instance "$instances/$instance.json" --strategy "$spec" --mode first --timeout "$timeout" \
+    out=$("$tool" --instance "$examples/$instance.json" --strategy "$spec" --mode first --timeout "$timeout" \
       --portfolio "$members" 2>/dev/null || true)
     port_wall+=("$(awk -v a="$t0" -v b="$(now)" 'BEGIN { print b - a }')")
     port_first+=("$(field time_first "$out")")
