@@ -1,0 +1,2 @@
+# hybrid-gen: random instances of both domains (tools/hybrid-gen/).
+hybrid_add_tool(hybrid-gen hybrid-gen/main.cpp)
