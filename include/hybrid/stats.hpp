@@ -32,6 +32,11 @@ struct statistics {
     double encode_seconds = 0, precompute_seconds = 0;
     std::uint64_t solves = 0, restarts = 0, decisions = 0, conflicts = 0, propagations = 0;
     std::uint64_t variables = 0, clauses = 0;
+    // state-space search (search/states)
+    std::uint64_t states = 0, edges = 0, largest_layer = 0;  ///< states generated and kept, steps between them
+    std::string path_count;    ///< exact number of paths to the goal (decimal; ">=" when it saturated 128 bits)
+    bool memory_out = false;   ///< a layer limit or the memory limit stopped the run
+    std::string stop_reason;   ///< what stopped the run early, in words
 };
 
 inline const char* strategy_name(int kind) {

@@ -1,0 +1,241 @@
+#pragma once
+// The state-space search under the four strategies, with the interface of the
+// SAT search (strategy/engine.hpp): a strategy table, solve_options, and
+// solve_result with the same statistics.
+//
+//   FIRST, Pre/Interleaved/none   depth-first search with memoised dead ends
+//   ALL,   Pre/Interleaved/none   layered search, exact path count, walk to the cap
+//   Filter                         the same searches without the check; each
+//                                  candidate plan is checked, refuted ones skipped
+//   Replan                         search without the check, check the candidate,
+//                                  forbid the failing inputs in every state, search
+//                                  again (batch mode: after opt.batch refutations)
+//
+// Every state kept is valid (invariants), passes the generated-state checks
+// (Pre, Interleaved, Replan's nogoods) and can still reach the goal in the
+// remaining steps by the projection bound (bounds.hpp).
+#include <chrono>
+#include <cstdint>
+#include <new>
+#include <set>
+#include <vector>
+
+#include "../../model/ground.hpp"
+#include "../../model/reachability.hpp"
+#include "../../model/state_variables.hpp"
+#include "../../strategy/check_cache.hpp"
+#include "../../strategy/engine.hpp"
+#include "../../strategy/options.hpp"
+#include "bounds.hpp"
+#include "dfs.hpp"
+#include "layers.hpp"
+#include "limits.hpp"
+#include "packed_state.hpp"
+#include "state_checks.hpp"
+#include "successors.hpp"
+
+namespace hybrid::search::states {
+
+template <class D> class state_engine {
+    using clock = std::chrono::steady_clock;
+    using history = std::vector<std::vector<std::int32_t>>;
+
+public:
+    state_engine(const typename D::instance& in, const model::ground_problem& g, strategy::strategy_table strategies,
+                 const solve_options& opt, search_limits limits = {})
+        : in_(&in), g_(&g), strat_(std::move(strategies)), opt_(opt), limits_(limits), start_(clock::now()),
+          cache_(in, g, stats_), vars_(g), layout_(vars_), gen_(g, vars_), checks_(in, g, vars_, strat_, cache_) {
+        for (std::size_t k = 0; k < g.check_names.size(); ++k)
+            stats_.checks.push_back({g.check_names[k], strategy_name(static_cast<int>(strat_.kinds[k])), 0, 0, 0, 0});
+        init_ = vars_.values(g.initial);
+    }
+
+    solve_result run(int makespan) {
+        solve_result out;
+        plans_ = &out.plans;
+        try {
+            search(makespan);
+        } catch (const limit_reached&) {
+            stats_.timed_out = true;
+        } catch (const search_stopped& s) {
+            stats_.memory_out = true;
+            stats_.stop_reason = s.reason;
+        } catch (const std::bad_alloc&) {
+            stats_.memory_out = true;
+            stats_.stop_reason = "out of memory";
+        }
+        finish(out);
+        return out;
+    }
+
+private:
+    struct limit_reached {};
+
+    double elapsed() const { return std::chrono::duration<double>(clock::now() - start_).count(); }
+    void check_limits() const {
+        if (opt_.timeout > 0 && elapsed() >= opt_.timeout) throw limit_reached{};
+        if (opt_.interrupt && opt_.interrupt->load(std::memory_order_relaxed)) throw limit_reached{};
+    }
+
+    void prepare() {
+        if (prepared_) return;
+        prepared_ = true;
+        auto t0 = clock::now();
+        checks_.precompute(opt_.pre_limit, [this] { check_limits(); });
+        stats_.precompute_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+        t0 = clock::now();
+        distance_ = std::make_unique<goal_distance>(vars_, model::analyse_reachability(*g_));
+        stats_.encode_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+    }
+
+    /// Whether a generated state of depth t cannot reach the goal by makespan n.
+    bool prune(int t, int n, const std::int32_t* v) const {
+        const int h = (*distance_)(v);
+        return h == model::unreachable || t + h > n || (t == n && !gen_.goal_holds(v));
+    }
+
+    void search(int makespan) {
+        prepare();
+        const bool incremental = opt_.incremental_max >= 0;
+        const int first_n = incremental ? 0 : makespan, last_n = incremental ? opt_.incremental_max : makespan;
+        for (int n = first_n; n <= last_n; ++n) {
+            stats_.horizon = n;
+            if (opt_.mode == mode::first) first(n);
+            else all(n);
+            if (stats_.plans > 0 || done_) return;
+        }
+    }
+
+    /// A plan the search accepts; false stops the search (FIRST, the cap).
+    bool record(const plan& p) {
+        ++stats_.plans;
+        if (stats_.time_first < 0) stats_.time_first = elapsed();
+        if (opt_.on_plan) opt_.on_plan(p);
+        if (opt_.keep_plans) plans_->push_back(p);
+        if (opt_.mode == mode::first || stats_.plans >= opt_.max_plans) {
+            done_ = true;
+            return false;
+        }
+        return true;
+    }
+
+    enum class verdict { feasible, refuted, replan };
+    /// The post-checks of a candidate: feasible, refuted (Filter), or refuted
+    /// with new nogoods (Replan).
+    verdict judge(const plan& p, const history& h) {
+        if (!checks_.has_post_checks()) return verdict::feasible;
+        if (checks_.post_check(h, failures_)) return verdict::feasible;
+        ++stats_.infeasible_all;
+        if (stats_.plans == 0) ++stats_.infeasible_first;
+        if (opt_.on_refuted) {
+            std::vector<refutation> why;
+            for (const auto& f : failures_) why.push_back({f.check, f.state, f.values});
+            opt_.on_refuted(p, why);
+        }
+        bool fresh = false;
+        for (const auto& f : failures_)
+            if (checks_.is_replan(f.check) && checks_.forbid(f)) {
+                fresh = true;
+                ++stats_.checks[g_->checks[f.check].kind].nogoods;
+            }
+        return fresh ? verdict::replan : verdict::refuted;
+    }
+
+    void first(int n) {
+        depth_first dfs(layout_, gen_, limits_);
+        auto prune_at = [&](int t, const std::int32_t* v) { return prune(t, n, v); };
+        auto keep = [&](int, const std::int32_t* v, const std::int32_t* parent) { return checks_.passes(v, parent); };
+        auto tick = [&] { check_limits(); };
+        while (true) {
+            ++stats_.solves;
+            bool restart = false;
+            auto visit = [&](const plan& p, const history& h) {
+                switch (judge(p, h)) {
+                case verdict::feasible: record(p); return true;
+                case verdict::replan: restart = true; return true;
+                case verdict::refuted: return false;
+                }
+                return false;
+            };
+            try {
+                dfs.run(init_.data(), n, prune_at, keep, visit, tick);
+            } catch (...) {
+                stats_.states += dfs.expanded();
+                throw;
+            }
+            stats_.states += dfs.expanded();
+            if (!restart) break;
+            ++stats_.restarts;
+        }
+    }
+
+    void all(int n) {
+        std::set<std::vector<std::vector<std::int32_t>>> seen;  // candidates judged before a Replan restart
+        const bool restarts = strat_.has(strategy_kind::replan);
+        while (true) {
+            ++stats_.solves;
+            layered_graph graph(layout_, gen_, limits_);
+            auto measure = [&] {
+                stats_.states += graph.states();
+                stats_.edges += graph.edges();
+                stats_.largest_layer = std::max(stats_.largest_layer, graph.largest_layer());
+            };
+            try {
+                graph.build(init_.data(), n, [&](int t, const std::int32_t* v) { return prune(t, n, v); },
+                            [&](int, const std::int32_t* v, const std::int32_t* parent) { return checks_.passes(v, parent); },
+                            [&] { check_limits(); });
+            } catch (...) {
+                measure();  // partial statistics of the stopped search
+                throw;
+            }
+            measure();
+            stats_.path_count = to_string(graph.count());
+            int refuted = 0;
+            bool restart = false;
+            std::uint64_t walked = 0;
+            graph.walk([&](const plan& p, const history& h) {
+                if ((++walked & 255) == 0) check_limits();
+                if (restarts && !seen.insert(p.steps).second) return true;
+                switch (judge(p, h)) {
+                case verdict::feasible: return record(p);
+                case verdict::refuted: return true;
+                case verdict::replan:
+                    if (strat_.mode == replan_mode::batch && ++refuted < opt_.batch) return true;
+                    restart = true;
+                    return false;
+                }
+                return false;
+            });
+            if (!restart || done_) break;
+            ++stats_.restarts;
+        }
+    }
+
+    void finish(solve_result& out) {
+        stats_.time_all = elapsed();
+        stats_.feasible_pct =
+            stats_.plans + stats_.infeasible_all ? 100.0 * stats_.plans / (stats_.plans + stats_.infeasible_all) : 0;
+        stats_.peak_rss_mb = peak_rss_mb();
+        out.stats = std::move(stats_);
+    }
+
+    const typename D::instance* in_;
+    const model::ground_problem* g_;
+    strategy::strategy_table strat_;
+    solve_options opt_;
+    search_limits limits_;
+    clock::time_point start_;
+    statistics stats_;
+    strategy::check_cache<D> cache_;
+    model::state_variables vars_;
+    packed_layout layout_;
+    successor_generator gen_;
+    state_checks<D> checks_;
+    std::unique_ptr<goal_distance> distance_;
+    std::vector<std::int32_t> init_;
+    std::vector<plan>* plans_ = nullptr;
+    std::vector<typename state_checks<D>::failure> failures_;
+    bool prepared_ = false, done_ = false;
+};
+
+} // namespace hybrid::search::states

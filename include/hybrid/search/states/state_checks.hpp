@@ -1,0 +1,153 @@
+#pragma once
+// The low-level checks on one state, by strategy:
+//   Pre          the precomputed table, read when a state is generated;
+//   Interleaved  the check, through the cache, when a state is generated;
+//   Replan       the inputs refuted so far, forbidden when a state is generated,
+//                and the check itself on a finished candidate;
+//   Filter       the check on a finished candidate only.
+#include <cstdint>
+#include <unordered_set>
+#include <vector>
+
+#include "../../model/ground.hpp"
+#include "../../model/state_variables.hpp"
+#include "../../strategy/check_cache.hpp"
+#include "../../strategy/engine.hpp"
+#include "../../strategy/pre.hpp"
+
+namespace hybrid::search::states {
+
+template <class D> class state_checks {
+public:
+    /// A failing check on a candidate: ground check c fails on the (canonical) values.
+    struct failure {
+        std::int32_t check;
+        int state;
+        std::vector<int> values;
+    };
+
+    state_checks(const typename D::instance& in, const model::ground_problem& g, const model::state_variables& vars,
+                 const strategy::strategy_table& strat, strategy::check_cache<D>& cache)
+        : in_(&in), g_(&g), vars_(&vars), strat_(&strat), cache_(&cache), nogoods_(g.checks.size()), tables_(g.checks.size()), memo_(g.checks.size()) {
+        for (const auto& c : g.checks) {
+            std::vector<model::var_test> guards;
+            for (auto l : c.guards) guards.push_back(vars.test(l));
+            guards_.push_back(std::move(guards));
+            std::vector<reader> rd;
+            for (const auto& x : c.inputs) {
+                if (x.size == 0) {
+                    rd.push_back({vars.test({x.first, false}), false});
+                } else {
+                    const auto var = vars.var_of(x.first);
+                    if (vars.is_boolean(var) || vars.domain(var) != x.size || vars.atom_of(var, 0) != x.first)
+                        throw usage_error("check '" + g.check_names[c.kind] + "' reads a value range that is not one functional fluent");
+                    rd.push_back({{var, 0, true}, true});
+                }
+            }
+            std::vector<std::int32_t> read_vars;
+            for (const auto& t : guards_.back()) read_vars.push_back(t.var);
+            for (const auto& r : rd) read_vars.push_back(r.test.var);
+            readers_.push_back(std::move(rd));
+            vars_read_.push_back(std::move(read_vars));
+        }
+    }
+
+    /// Precomputes the tables of the Pre checks (limits: called before each input).
+    template <class CheckLimits> void precompute(std::uint64_t limit, CheckLimits&& check_limits) {
+        for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c)
+            if (kind(c) == strategy_kind::pre)
+                tables_[c] = strategy::precompute_table<D>(*in_, *g_, *cache_, c, limit, check_limits);
+    }
+
+    /// The checks applied when a state is generated: Pre, Interleaved, Replan's
+    /// nogoods. A check whose variables equal the parent's (which passed) is skipped.
+    bool passes(const std::int32_t* v, const std::int32_t* parent) {
+        for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
+            const auto k = kind(c);
+            if (k == strategy_kind::none || k == strategy_kind::filter) continue;
+            if (k == strategy_kind::replan && nogoods_[c].empty()) continue;
+            if (parent && unchanged(c, v, parent)) continue;
+            if (!applies(c, v)) continue;
+            read(c, v);
+            if (k == strategy_kind::pre) {
+                if (!tables_[c][cache_->key(c, values_)]) return false;
+            } else if (k == strategy_kind::interleaved) {
+                if (!interleaved(c)) return false;
+            } else if (nogoods_[c].count(cache_->key(c, values_))) {
+                return false;
+            }
+        }
+        return true;
+    }
+
+    bool has_post_checks() const { return strat_->has(strategy_kind::filter) || strat_->has(strategy_kind::replan); }
+
+    /// The Filter and Replan checks on a history; Filter alone stops at the first failure.
+    bool post_check(const std::vector<std::vector<std::int32_t>>& history, std::vector<failure>& failures) {
+        failures.clear();
+        const bool any_replan = strat_->has(strategy_kind::replan);
+        for (std::size_t t = 0; t < history.size(); ++t)
+            for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
+                const auto k = kind(c);
+                if (k != strategy_kind::filter && k != strategy_kind::replan) continue;
+                if (!applies(c, history[t].data())) continue;
+                read(c, history[t].data());
+                if (cache_->feasible(c, values_)) continue;
+                failures.push_back({c, static_cast<int>(t), values_});
+                if (!any_replan) return false;
+            }
+        return failures.empty();
+    }
+
+    /// Forbids a Replan failure in every state; false if it was known.
+    bool forbid(const failure& f) { return nogoods_[f.check].insert(cache_->key(f.check, f.values)).second; }
+    bool is_replan(std::int32_t c) const { return kind(c) == strategy_kind::replan; }
+
+private:
+    /// The check through the cache, with a flat memo in front of it when the input space is small.
+    bool interleaved(std::int32_t c) {
+        auto& memo = memo_[c];
+        if (memo.empty() && cache_->space(c) <= memo_limit) memo.assign(cache_->space(c), -1);
+        if (memo.empty()) return cache_->feasible(c, values_);
+        auto& m = memo[cache_->key(c, values_)];
+        if (m < 0) m = cache_->feasible(c, values_) ? 1 : 0;
+        return m == 1;
+    }
+    static constexpr std::uint64_t memo_limit = std::uint64_t{1} << 22;
+
+    struct reader {
+        model::var_test test;  ///< a boolean input: this test; a value range: its variable
+        bool range;
+    };
+    strategy_kind kind(std::int32_t c) const { return strat_->kinds[g_->checks[c].kind]; }
+    bool unchanged(std::int32_t c, const std::int32_t* v, const std::int32_t* parent) const {
+        for (auto x : vars_read_[c])
+            if (v[x] != parent[x]) return false;
+        return true;
+    }
+    bool applies(std::int32_t c, const std::int32_t* v) const {
+        for (const auto& t : guards_[c])
+            if (!t.holds(v)) return false;
+        return true;
+    }
+    void read(std::int32_t c, const std::int32_t* v) {
+        values_.clear();
+        for (const auto& r : readers_[c]) values_.push_back(r.range ? v[r.test.var] : (r.test.holds(v) ? 1 : 0));
+        g_->checks[c].canonicalize(values_);
+    }
+
+    const typename D::instance* in_;
+    const model::ground_problem* g_;
+    const model::state_variables* vars_;
+    const strategy::strategy_table* strat_;
+    strategy::check_cache<D>* cache_;
+    std::vector<std::vector<model::var_test>> guards_;
+    std::vector<std::vector<reader>> readers_;
+    std::vector<std::vector<std::int32_t>> vars_read_;
+    std::vector<std::unordered_set<std::uint64_t>> nogoods_;
+    std::vector<std::vector<std::uint8_t>> tables_;
+    std::vector<std::vector<std::int8_t>> memo_;
+    std::vector<int> values_;
+};
+
+} // namespace hybrid::search::states
