@@ -16,6 +16,7 @@
 // remaining steps by the projection bound (bounds.hpp).
 #include <chrono>
 #include <cstdint>
+#include <memory>
 #include <new>
 #include <set>
 #include <vector>
