@@ -3,7 +3,8 @@
 # process per configuration, both searches in the same run (bench/states/states_bench.cpp):
 #   bench/states/run.sh [SHARED_DIR] [TIMEOUT]
 # Columns: instance spec mode sat_s states_s ratio sat_plans states_plans states
-# largest_layer edges peak_mb; the last line per configuration is the geometric
+# largest_layer edges search_mb (the state search's tables) peak_mb (the process
+# so far, both searches); the last line per configuration is the geometric
 # mean of the ratios. A MISMATCH line (plans differ) makes the exit status 1.
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
@@ -23,7 +24,7 @@ run() {  # mode spec files...
     awk '$6 > 0 { s += log($6); n++ } END { if (n) printf "geomean %s %s ratio %.1f over %d instances\n", spec, mode, exp(s / n), n }' \
         spec="$spec" mode="$mode" "$out.txt"
 }
-echo "instance spec               mode      sat_s  states_s    ratio sat_pl st_pl    states  largest      edges peak_mb"
+echo "instance spec               mode      sat_s  states_s    ratio sat_pl st_pl    states  largest      edges search_mb peak_mb"
 run all all=int $legged
 run all leg=pre,bal=int $legged
 run all all=int $manipulation

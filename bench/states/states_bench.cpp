@@ -1,7 +1,8 @@
 // The state-space search beside the SAT search, in one process and one run:
 // for each instance file and strategy spec, both searches solve the same
 // problem (FIRST or ALL, cap 10 000) and one line is printed per pair:
-//   instance spec mode  sat_s states_s ratio  sat_plans states_plans  states largest edges  peak_mb
+//   instance spec mode  sat_s states_s ratio  sat_plans states_plans  states largest edges
+//   search_mb (the state tables and edges) peak_mb (the process so far: both searches)
 // Plans are compared as canonical strings; a disagreement is printed as
 // MISMATCH and makes the exit status 1. Built and run by run.sh.
 #include <cstdio>
@@ -9,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+
+#include <sys/resource.h>
 #include <string>
 #include <vector>
 
@@ -65,11 +68,13 @@ bool compare(const std::string& name, const typename D::instance& in, const std:
     // ALL below the cap: the same plans; at the cap, or FIRST: as many.
     const bool capped = sat.plans.size() >= opt.max_plans;
     const bool agree = m == hybrid::mode::all && !capped ? sat.plans == st.plans : sat.plans.size() == st.plans.size();
-    std::printf("%-8s %-18s %-5s %9.4f %9.4f %8.1f %6zu %6zu %9llu %8llu %10llu %7.1f%s\n", name.c_str(), spec.c_str(),
+    rusage u{};
+    getrusage(RUSAGE_SELF, &u);
+    std::printf("%-8s %-18s %-5s %9.4f %9.4f %8.1f %6zu %6zu %9llu %8llu %10llu %8.1f %8.1f%s\n", name.c_str(), spec.c_str(),
                 m == hybrid::mode::all ? "all" : "first", sat.seconds, st.seconds,
                 st.seconds > 0 ? sat.seconds / st.seconds : 0.0, sat.plans.size(), st.plans.size(),
                 static_cast<unsigned long long>(st.stats.states), static_cast<unsigned long long>(st.stats.largest_layer),
-                static_cast<unsigned long long>(st.stats.edges), st.stats.peak_rss_mb,
+                static_cast<unsigned long long>(st.stats.edges), st.stats.search_mb, static_cast<double>(u.ru_maxrss) / 1024.0,
                 !complete ? "  (stopped)" : agree ? "" : "  MISMATCH");
     std::fflush(stdout);
     return !complete || agree;

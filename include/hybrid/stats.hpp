@@ -34,6 +34,7 @@ struct statistics {
     std::uint64_t variables = 0, clauses = 0;
     // state-space search (search/states)
     std::uint64_t states = 0, edges = 0, largest_layer = 0;  ///< states generated and kept, steps between them
+    double search_mb = 0;      ///< MiB of the search's state tables and edges at their largest
     std::string path_count;    ///< exact number of paths to the goal (decimal; ">=" when it saturated 128 bits)
     bool memory_out = false;   ///< a layer limit or the memory limit stopped the run
     std::string stop_reason;   ///< what stopped the run early, in words

@@ -165,6 +165,7 @@ private:
                 throw;
             }
             stats_.states += dfs.expanded();
+            stats_.search_mb = std::max(stats_.search_mb, static_cast<double>(dfs.bytes()) / (1 << 20));
             if (!restart) break;
             ++stats_.restarts;
         }
@@ -180,6 +181,7 @@ private:
                 stats_.states += graph.states();
                 stats_.edges += graph.edges();
                 stats_.largest_layer = std::max(stats_.largest_layer, graph.largest_layer());
+                stats_.search_mb = std::max(stats_.search_mb, static_cast<double>(graph.bytes()) / (1 << 20));
             };
             try {
                 graph.build(init_.data(), n, [&](int t, const std::int32_t* v) { return prune(t, n, v); },
@@ -216,7 +218,6 @@ private:
         stats_.time_all = elapsed();
         stats_.feasible_pct =
             stats_.plans + stats_.infeasible_all ? 100.0 * stats_.plans / (stats_.plans + stats_.infeasible_all) : 0;
-        stats_.peak_rss_mb = peak_rss_mb();
         out.stats = std::move(stats_);
     }
 
