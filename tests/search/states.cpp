@@ -11,7 +11,9 @@
 #include <hybrid/model/lower.hpp>
 #include <hybrid/model/reachability.hpp>
 #include <hybrid/model/validate.hpp>
+#include <hybrid/planner.hpp>
 #include <hybrid/search/states/engine.hpp>
+#include <hybrid/search/states/solve.hpp>
 #include <hybrid/strategy/engine.hpp>
 #include <hybrid/strategy/spec.hpp>
 
@@ -213,4 +215,13 @@ TEST_CASE("search/states: a layer limit stops the search with partial statistics
     auto rm = m.run(static_cast<int>(in.horizon));
     CHECK(rm.stats.memory_out);
     CHECK(rm.stats.stop_reason.find("MiB") != std::string::npos);
+}
+
+TEST_CASE("search/states: a planner's composition solved by the state-space search") {
+    const auto in = legged::load_instance(test_support::shared("instances/legged/ll-02.json"));
+    planner<legged::domain, Pre<legged::leg_reach>, Interleaved<legged::balance>> p(in);
+    auto r = search::states::solve(p, {.mode = mode::all});
+    CHECK(r.stats.plans == 30);
+    CHECK(r.stats.checks.at(0).strategy == std::string("pre"));
+    for (const auto& plan : r.plans) CHECK_FALSE(p.validate(plan));
 }

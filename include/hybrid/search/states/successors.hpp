@@ -80,6 +80,13 @@ public:
             exclusive_[b].push_back(a);
         }
         members_.assign(g.action_groups.size(), 0);
+        amo_key_.assign(na, -1);  // actions without an at-most-one group: -1, each its own block
+        for (std::int32_t a = 0; a < na; ++a)
+            for (auto k : groups_of_[a])
+                if (g.action_groups[k].at_most_one) {
+                    amo_key_[a] = k;
+                    break;
+                }
         // Effects: unconditional, indexed by their first "x == v" condition, or the rest.
         effects_.resize(na);
         for (std::size_t e = 0; e < g.effects.size(); ++e) {
@@ -184,6 +191,7 @@ public:
             candidates_.push_back(a);
         }
         step_.clear();
+        make_blocks();
         choose(0, v, f);
     }
 
@@ -222,25 +230,55 @@ private:
         return true;
     }
 
-    template <class F> void choose(std::size_t i, const std::int32_t* v, F& f) {
-        if (i == candidates_.size()) {
-            leaf(v, f);
-            return;
+    /// Every valid action set over the candidates, each once: a node of the
+    /// recursion is a set (checked as a step), extended by actions of later
+    /// blocks only. Candidates of one at-most-one group form one block, so a
+    /// block whose group is used or excluded is skipped whole.
+    template <class F> void choose(std::size_t block, const std::int32_t* v, F& f) {
+        leaf(v, f);
+        for (std::size_t b = block; b < blocks_.size(); ++b) {
+            const std::int32_t k = block_group_[b];
+            if (k >= 0 && blocked(k)) continue;
+            for (std::uint32_t i = block_begin_[b]; i < block_begin_[b + 1]; ++i) {
+                const std::int32_t a = candidates_[i];
+                if (!addable(a)) continue;
+                for (auto g : groups_of_[a]) ++members_[g];
+                on_[a] = 1;
+                step_.push_back(a);
+                choose(b + 1, v, f);
+                step_.pop_back();
+                on_[a] = 0;
+                for (auto g : groups_of_[a]) --members_[g];
+            }
         }
-        choose(i + 1, v, f);
-        const std::int32_t a = candidates_[i];
-        for (auto k : groups_of_[a]) {
-            if (members_[k] && g_->action_groups[k].at_most_one) return;
-            for (auto k2 : exclusive_[k])
-                if (members_[k2]) return;
+    }
+    bool blocked(std::int32_t k) const {
+        if (members_[k] && g_->action_groups[k].at_most_one) return true;
+        for (auto k2 : exclusive_[k])
+            if (members_[k2]) return true;
+        return false;
+    }
+    bool addable(std::int32_t a) const {
+        for (auto k : groups_of_[a])
+            if (blocked(k)) return false;
+        return true;
+    }
+    /// Orders the candidates by their first at-most-one group and cuts them into blocks.
+    void make_blocks() {
+        std::stable_sort(candidates_.begin(), candidates_.end(),
+                         [&](std::int32_t a, std::int32_t b) { return amo_key_[a] < amo_key_[b]; });
+        blocks_.clear();
+        block_group_.clear();
+        block_begin_.clear();
+        for (std::uint32_t i = 0; i < candidates_.size(); ++i) {
+            const std::int32_t k = amo_key_[candidates_[i]];
+            if (k < 0 || i == 0 || amo_key_[candidates_[i - 1]] != k) {
+                blocks_.push_back(static_cast<std::int32_t>(blocks_.size()));
+                block_group_.push_back(k);
+                block_begin_.push_back(i);
+            }
         }
-        for (auto k : groups_of_[a]) ++members_[k];
-        on_[a] = 1;
-        step_.push_back(a);
-        choose(i + 1, v, f);
-        step_.pop_back();
-        on_[a] = 0;
-        for (auto k : groups_of_[a]) --members_[k];
+        block_begin_.push_back(static_cast<std::uint32_t>(candidates_.size()));
     }
 
     template <class F> void leaf(const std::int32_t* v, F& f) {
@@ -255,7 +293,9 @@ private:
         }
         if (!successor(v, step_)) return;
         if (!state_ok(next_.data())) return;
-        f(static_cast<const std::vector<std::int32_t>&>(step_), static_cast<const std::int32_t*>(next_.data()));
+        sorted_.assign(step_.begin(), step_.end());
+        std::sort(sorted_.begin(), sorted_.end());
+        f(static_cast<const std::vector<std::int32_t>&>(sorted_), static_cast<const std::int32_t*>(next_.data()));
     }
 
     /// The effects of action a that fire in v (computed once per state).
@@ -306,6 +346,8 @@ private:
     std::vector<std::vector<std::int32_t>> groups_of_, exclusive_;
     std::vector<std::int32_t> required_;
     std::vector<int> members_;
+    std::vector<std::int32_t> amo_key_, blocks_, block_group_, sorted_;
+    std::vector<std::uint32_t> block_begin_;
     std::vector<action_effects> effects_;
     std::vector<std::vector<var_test>> invariants_, at_most_one_, goal_;
     std::vector<std::vector<std::int32_t>> inv_by_fact_;
