@@ -5,7 +5,9 @@
 // `visit` refused a candidate is not a dead end (Filter: another prefix may
 // make the same suffix feasible). The memo stays valid when the caller adds
 // constraints between runs (Replan's nogoods), so it is kept across runs.
+#include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <vector>
 
 #include "limits.hpp"
@@ -19,8 +21,10 @@ namespace hybrid::search::states {
 
 class depth_first {
 public:
-    depth_first(const packed_layout& layout, successor_generator& gen, search_limits limits)
-        : layout_(&layout), gen_(&gen), limits_(limits) {}
+    /// rank(values): the order in which successors are tried, lowest first.
+    depth_first(const packed_layout& layout, successor_generator& gen, search_limits limits,
+                std::function<int(const std::int32_t*)> rank)
+        : layout_(&layout), gen_(&gen), limits_(limits), rank_(std::move(rank)) {}
 
     /// Searches from `init` at makespan n; prune(t, values) drops a state of
     /// depth t at once (a bound), keep(t, values) filters the others, visit(plan, history) answers whether a candidate is accepted.
@@ -56,6 +60,8 @@ private:
         std::vector<std::int32_t> steps;        ///< actions of all successors, flat
         std::vector<std::uint32_t> step_begin;  ///< per successor
         std::vector<std::int32_t> values;       ///< per successor, num_vars each
+        std::vector<std::uint32_t> order;
+        std::vector<int> rank;
     };
 
     template <class Prune, class Keep, class Visit, class Tick>
@@ -79,7 +85,13 @@ private:
         });
         std::vector<word> packed(layout_->words());
         const std::size_t count = f.step_begin.size() - 1;
-        for (std::size_t k = 0; k < count; ++k) {
+        // Closest to the goal first (the bound as a heuristic), ties in generation order.
+        f.order.resize(count);
+        f.rank.resize(count);
+        for (std::size_t k = 0; k < count; ++k) f.order[k] = static_cast<std::uint32_t>(k), f.rank[k] = rank_(f.values.data() + k * nv);
+        std::stable_sort(f.order.begin(), f.order.end(), [&](std::uint32_t a, std::uint32_t b) { return f.rank[a] < f.rank[b]; });
+        for (std::size_t o = 0; o < count; ++o) {
+            const std::size_t k = frames_[t].order[o];
             const std::int32_t* next = frames_[t].values.data() + k * nv;
             layout_->pack(next, packed.data());
             auto& dead = dead_[t + 1];
@@ -115,6 +127,7 @@ private:
     const packed_layout* layout_;
     successor_generator* gen_;
     search_limits limits_;
+    std::function<int(const std::int32_t*)> rank_;
     int n_ = 0;
     std::vector<state_table> dead_;
     std::vector<frame> frames_;

@@ -143,7 +143,7 @@ private:
     }
 
     void first(int n) {
-        depth_first dfs(layout_, gen_, limits_);
+        depth_first dfs(layout_, gen_, limits_, [this](const std::int32_t* v) { return (*distance_)(v); });
         auto prune_at = [&](int t, const std::int32_t* v) { return prune(t, n, v); };
         auto keep = [&](int, const std::int32_t* v, const std::int32_t* parent) { return checks_.passes(v, parent); };
         auto tick = [&] { check_limits(); };
