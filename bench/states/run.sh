@@ -1,7 +1,8 @@
 #!/bin/sh
 # The state-space search beside the SAT search on every public instance, one
 # process per configuration, both searches in the same run (bench/states/states_bench.cpp):
-#   bench/states/run.sh [SHARED_DIR] [TIMEOUT]
+#   bench/states/run.sh [INSTANCES_DIR] [TIMEOUT]
+# (INSTANCES_DIR holds legged/ and manipulation/; default: the shipped examples/)
 # Columns: instance spec mode sat_s states_s ratio sat_plans states_plans states
 # largest_layer edges search_mb (the state search's tables) peak_mb (the process
 # so far, both searches); the last line per configuration is the geometric
@@ -9,13 +10,14 @@
 set -e
 here=$(cd "$(dirname "$0")" && pwd)
 root=$(cd "$here/../.." && pwd)
-shared=${1:-$root/../shared}
+instances=${1:-$root/examples}
 timeout=${2:-120}
 out=${TMPDIR:-/tmp}/hybrid-states-bench
 ${CXX:-c++} -std=c++20 -O2 -DNDEBUG -I"$root/include" -I"$root/examples" -I/usr/include/eigen3 \
     "$here/states_bench.cpp" -o "$out"
-legged=$(ls "$shared"/instances/legged/*.json)
-manipulation=$(ls "$shared"/instances/manipulation/*.json)
+if [ -d "$instances/legged/instances" ]; then sub=instances; else sub=.; fi
+legged=$(ls "$instances"/legged/$sub/*.json)
+manipulation=$(ls "$instances"/manipulation/$sub/*.json)
 status=0
 run() {  # mode spec files...
     mode=$1 spec=$2

@@ -120,18 +120,22 @@ const std::vector<std::string> manipulation_specs = {"all=none", "all=int", "all
 } // namespace
 
 TEST_CASE("search/states: the tiny instances, every strategy, as the SAT search") {
-    reference_counts<legged::domain>(legged::load_instance, "tiny", "legged", legged_specs, true);
-    reference_counts<manipulation::domain>(manipulation::load_instance, "tiny", "manipulation", manipulation_specs, true);
+    const auto tiny = test_support::reference_file("tiny");
+    reference_counts<legged::domain>(legged::load_instance, tiny, "legged", legged_specs, true);
+    reference_counts<manipulation::domain>(manipulation::load_instance, tiny, "manipulation", manipulation_specs, true);
 }
 
 TEST_CASE("search/states: the slack instances, Interleaved and Pre, as the SAT search") {
-    reference_counts<legged::domain>(legged::load_instance, "slack", "legged", {"all=int", "leg=pre,bal=int"}, true);
-    reference_counts<manipulation::domain>(manipulation::load_instance, "slack", "manipulation", {"all=int", "all=pre"}, true);
+    reference_counts<legged::domain>(legged::load_instance, test_support::instance_file("legged/slack"), "legged",
+                                     {"all=int", "leg=pre,bal=int"}, true);
+    reference_counts<manipulation::domain>(manipulation::load_instance, test_support::instance_file("manipulation/slack"),
+                                           "manipulation", {"all=int", "all=pre"}, true);
 }
 
 TEST_CASE("search/states: the public instances give the reference counts", "[.slow][slow]") {
-    reference_counts<legged::domain>(legged::load_instance, "legged", "legged", {}, false);
-    reference_counts<manipulation::domain>(manipulation::load_instance, "manipulation", "manipulation", {}, false);
+    reference_counts<legged::domain>(legged::load_instance, test_support::instance_file("legged/"), "legged", {}, false);
+    reference_counts<manipulation::domain>(manipulation::load_instance, test_support::instance_file("manipulation/"),
+                                           "manipulation", {}, false);
 }
 
 TEST_CASE("search/states: random toy instances give BFS's counts, with and without checks") {
@@ -177,7 +181,7 @@ TEST_CASE("search/states: random toy instances give BFS's counts, with and witho
 }
 
 TEST_CASE("search/states: every state of every plan is within the reachability bounds") {
-    for (const auto& file : test_support::instance_files("tiny", "legged")) {
+    for (const auto& file : test_support::instance_files(test_support::reference_file("tiny"), "legged")) {
         const auto in = legged::load_instance(file);
         const auto g = model::lower<legged::domain>(in);
         const model::state_variables vars(g);
@@ -201,7 +205,7 @@ TEST_CASE("search/states: every state of every plan is within the reachability b
 }
 
 TEST_CASE("search/states: a layer limit stops the search with partial statistics") {
-    const auto in = legged::load_instance(test_support::shared("instances/legged/ll-02.json"));
+    const auto in = legged::load_instance(test_support::instance_file("legged/ll-02.json"));
     const auto g = model::lower<legged::domain>(in);
     search::states::state_engine<legged::domain> e(in, g, table<legged::domain>("all=none"), {.mode = mode::all},
                                                    {.max_layer_states = 100});
@@ -218,7 +222,7 @@ TEST_CASE("search/states: a layer limit stops the search with partial statistics
 }
 
 TEST_CASE("search/states: a planner's composition solved by the state-space search") {
-    const auto in = legged::load_instance(test_support::shared("instances/legged/ll-02.json"));
+    const auto in = legged::load_instance(test_support::instance_file("legged/ll-02.json"));
     planner<legged::domain, Pre<legged::leg_reach>, Interleaved<legged::balance>> p(in);
     auto r = search::states::solve(p, {.mode = mode::all});
     CHECK(r.stats.plans == 30);
