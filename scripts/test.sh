@@ -3,6 +3,8 @@
 #   scripts/test.sh [extra cmake options...]
 #   BUILD_DIR   build tree (default: build, relative to the repository)
 #   CTEST_ARGS  extra ctest arguments, e.g. "-LE slow" or "-L packaging"
+#   BUILD_TARGETS  build only these targets (default: everything), e.g. the
+#                  executables of the tests that CTEST_ARGS selects
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 cd "$root"
@@ -10,6 +12,7 @@ build_dir=${BUILD_DIR:-build}
 jobs=$(nproc)
 
 BUILD_DIR=$build_dir scripts/configure.sh "$@"
-cmake --build "$build_dir" -j"$jobs"
+# shellcheck disable=SC2086 # BUILD_TARGETS is a list of words
+cmake --build "$build_dir" -j"$jobs" ${BUILD_TARGETS:+--target $BUILD_TARGETS}
 # shellcheck disable=SC2086 # CTEST_ARGS is a list of words
 ctest --test-dir "$build_dir" --output-on-failure -j"$jobs" ${CTEST_ARGS:-}
