@@ -134,3 +134,13 @@ TEST_CASE("hybrid-plan --portfolio: its first plan is one of the instance's plan
     }
     CHECK(run("--instance " + tl01 + " --strategy all=int --mode all --portfolio 2").exit_code == 1);
 }
+
+TEST_CASE("hybrid-plan --explain without a plan says why", "[tools][hybrid-plan]") {
+    const run_result r = run("--instance " + instance_file("legged/ll-01.json") +
+                             " --strategy all=int --mode first --incremental 1 --explain");
+    INFO("stderr: " << r.err);
+    CHECK(r.exit_code == 0);
+    CHECK(json::accept(r.out));
+    CHECK_THAT(r.err, Catch::Contains("the problem without checks has no plan at makespan 1\n"));
+    CHECK_THAT(r.err, !Catch::Contains("the initial state fails"));
+}

@@ -55,7 +55,8 @@ and horizon.
   --render FILE       draw the first plan found: FILE.html, a page stepping through
                       it; FILE.svg, one file per state (FILE-000.svg, FILE-001.svg, ...)
   --explain           print the first plan's history on stderr: each state's atoms,
-                      each check's inputs and verdict, each step's actions
+                      each check's inputs and verdict, each step's actions; without
+                      a plan, why: checks failing on S0, a plan without checks or not
   --help              this text
 
 Exit code: 0 the run completed (with plans or without), 1 bad input or usage,

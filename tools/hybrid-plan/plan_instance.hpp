@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include <hybrid/diagnose.hpp>
 #include <hybrid/dispatch.hpp>
 #include <hybrid/model/explain.hpp>
 #include <hybrid/plan.hpp>
@@ -79,8 +80,11 @@ template <class D> int plan_instance(const typename D::instance& in, const reque
         }
         result.stats.peak_rss_mb = hybrid::tools::peak_rss_mb();
         if (r.explain) {
-            if (result.plans.empty()) std::cerr << "hybrid-plan: --explain: no feasible plan to explain\n";
-            else hybrid::model::explain_plan<D>(std::cerr, in, planner.problem(), result.plans.front());
+            if (!result.plans.empty()) hybrid::model::explain_plan<D>(std::cerr, in, planner.problem(), result.plans.front());
+            else if (!result.stats.timed_out)  // why no plan, at the largest makespan tried
+                std::cerr << hybrid::describe(hybrid::diagnose<D>(
+                    in, planner.problem(), r.options,
+                    r.options.incremental_max >= 0 ? r.options.incremental_max : result.stats.horizon));
         }
         if (r.render_path) {
             if (result.plans.empty()) std::cerr << "hybrid-plan: --render: no feasible plan to draw\n";
