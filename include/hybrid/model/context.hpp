@@ -159,7 +159,8 @@ public:
     void at_most_one(std::vector<literal> lits) { this->ground_->state_at_most_one.push_back(std::move(lits)); }
 };
 
-/// Rules on one step: state at t and actions at t.
+/// Rules on one step: state at t and actions at t. What they do not forbid is a
+/// step, the empty set of actions too (a no-op step) unless at_least_one asks for one.
 template <class D> class step_context : public state_view<D> {
 public:
     using state_view<D>::state_view;
