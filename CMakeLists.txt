@@ -27,17 +27,19 @@ target_include_directories(hybrid INTERFACE
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(hybrid INTERFACE Boost::headers Eigen3::Eigen)
 
-# The tool side (hybrid::tools, optional): the benchmark sweep in child processes,
-# its tables and plots, peak memory. POSIX and nlohmann/json; never needed by a planner.
+# The tool side (hybrid::tools, optional): the command-line layer (CLI11), the
+# benchmark sweep in child processes, its tables and plots, peak memory. POSIX,
+# nlohmann/json and CLI11; never needed by a planner.
 find_package(nlohmann_json 3 QUIET)
-if(nlohmann_json_FOUND)
+find_package(CLI11 2 QUIET CONFIG)
+if(nlohmann_json_FOUND AND CLI11_FOUND)
   add_library(hybrid_tools INTERFACE)
   add_library(hybrid::tools ALIAS hybrid_tools)
   set_target_properties(hybrid_tools PROPERTIES EXPORT_NAME tools)
   target_include_directories(hybrid_tools INTERFACE
     $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/tools/lib>
     $<INSTALL_INTERFACE:include>)
-  target_link_libraries(hybrid_tools INTERFACE hybrid::hybrid nlohmann_json::nlohmann_json)
+  target_link_libraries(hybrid_tools INTERFACE hybrid::hybrid nlohmann_json::nlohmann_json CLI11::CLI11)
 endif()
 
 include(GNUInstallDirs)
@@ -94,6 +96,7 @@ set(HYBRID_REFERENCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/tests/data/reference" CACH
 set(HYBRID_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Optional: the reference material the shipped data was copied from")
 
 find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 2 REQUIRED CONFIG)
 
 if(HYBRID_BUILD_TOOLS)
   add_subdirectory(examples)

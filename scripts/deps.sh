@@ -11,6 +11,7 @@ packages=(
   cmake g++ make                 # build
   libboost-dev libeigen3-dev     # the library's own dependencies
   catch2 nlohmann-json3-dev      # tests, tools and examples
+  libcli11-dev                   # the tools' command lines
   minisat cadical                # reference solvers for the SAT tests and benchmarks
   gnuplot-nox                    # benchmark plots
   clang libclang-rt-14-dev       # second compiler; sanitizer and fuzzer runtimes

@@ -11,8 +11,11 @@
 #include <iostream>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <hybrid/sat.hpp>
+#include <hybrid_tools/cli/command_line.hpp>
+#include <hybrid_tools/cli/errors.hpp>
 
 namespace {
 
@@ -46,67 +49,41 @@ void print_statistics(std::ostream& out, const statistics& st) {
         << "c solve seconds      " << st.seconds << '\n';
 }
 
-[[noreturn]] void usage_error(const std::string& what) {
-    std::cerr << "hybrid-sat: " << what << "\nusage: hybrid-sat FILE.cnf [--enumerate N] [--luby] [--timeout S]\n";
-    std::exit(1);
+/// The formula of FILE ("-": standard input).
+cnf read_formula(const std::string& file) {
+    if (file == "-") return read_dimacs(std::cin, "<stdin>");
+    std::ifstream in(file);
+    if (!in) throw hybrid::input_error("cannot open '" + file + "'");
+    return read_dimacs(in, file);
 }
 
-template <class T>
-T parse_number(std::string_view flag, const char* text) {
-    T x{};
-    const std::string_view s(text);
-    const auto [end, ec] = std::from_chars(s.data(), s.data() + s.size(), x);
-    if (ec != std::errc{} || end != s.data() + s.size() || x < 0)
-        usage_error("option " + std::string(flag) + " expects a non-negative number, not '" + std::string(s) + "'");
-    return x;
-}
+int solve(int argc, char** argv) {
+    hybrid::cli::command_line cl("hybrid-sat", "hybrid-sat FILE.cnf [--enumerate N] [--luby] [--timeout S]",
+                                 "Solves a DIMACS CNF (FILE.cnf, or - for standard input) and prints the SAT-competition\n"
+                                 "output: s SATISFIABLE with v ... 0 lines (exit code 10), s UNSATISFIABLE (20) or\n"
+                                 "s UNKNOWN (0). Bad input: a message with the line number, exit code 1.");
+    std::vector<std::string> files;
+    std::string enumerate_text, timeout_text;
+    bool luby = false;
+    cl.operands("FILE.cnf", files, "the formula");
+    cl.value("--enumerate", enumerate_text, "N", "count up to N models (0: all), printing a v block per model");
+    cl.flag("--luby", luby, "Luby restarts instead of the default schedule");
+    cl.value("--timeout", timeout_text, "S", "seconds for the search (then s UNKNOWN)");
+    cl.parse(argc, argv);
+    if (files.empty()) throw hybrid::cli::command_line_error("no input file");
+    if (files.size() > 1) throw hybrid::cli::command_line_error("more than one input file");
 
-} // namespace
-
-int main(int argc, char** argv) {
-    std::string file;
-    bool enumerate = false;
-    std::uint64_t max_models = 0;
+    const bool enumerate = !enumerate_text.empty();
+    const std::uint64_t max_models =
+        enumerate ? hybrid::cli::number<std::uint64_t>("--enumerate", enumerate_text, "a non-negative number") : 0;
     config settings;
-    for (int i = 1; i < argc; ++i) {
-        const std::string_view a(argv[i]);
-        auto value = [&]() -> const char* {
-            if (i + 1 >= argc) usage_error("option " + std::string(a) + " needs a value");
-            return argv[++i];
-        };
-        if (a == "--enumerate") {
-            enumerate = true;
-            max_models = parse_number<std::uint64_t>(a, value());
-        } else if (a == "--luby") {
-            settings.restarts = restart_policy::luby;
-        } else if (a == "--timeout") {
-            settings.time_limit = parse_number<double>(a, value());
-        } else if (a.starts_with("-") && a.size() > 1) {
-            usage_error("unknown option '" + std::string(a) + "'");
-        } else if (file.empty()) {
-            file = a;
-        } else {
-            usage_error("more than one input file");
-        }
+    if (luby) settings.restarts = restart_policy::luby;
+    if (!timeout_text.empty()) {
+        settings.time_limit = hybrid::cli::number<double>("--timeout", timeout_text, "a non-negative number");
+        if (settings.time_limit < 0)
+            throw hybrid::cli::command_line_error("--timeout expects a non-negative number, not '" + timeout_text + "'");
     }
-    if (file.empty()) usage_error("no input file");
-
-    cnf formula;
-    try {
-        if (file == "-") {
-            formula = read_dimacs(std::cin, "<stdin>");
-        } else {
-            std::ifstream in(file);
-            if (!in) {
-                std::cerr << "hybrid-sat: cannot open '" << file << "'\n";
-                return 1;
-            }
-            formula = read_dimacs(in, file);
-        }
-    } catch (const hybrid::input_error& e) {
-        std::cerr << "hybrid-sat: " << e.what() << '\n';
-        return 1;
-    }
+    const cnf formula = read_formula(files.front());
 
     std::ios::sync_with_stdio(false);
     std::cout << "c hybrid-sat: " << formula.num_vars << " variables, " << formula.clauses.size() << " clauses\n";
@@ -144,3 +121,7 @@ int main(int argc, char** argv) {
         return 0;
     }
 }
+
+} // namespace
+
+int main(int argc, char** argv) { return hybrid::cli::run_tool("hybrid-sat", [&] { return solve(argc, argv); }); }

@@ -22,4 +22,10 @@ struct usage_error : std::runtime_error {
     using std::runtime_error::runtime_error;
 };
 
+/// The time limit (solve_options::timeout) ran out where the run cannot hand back
+/// partial results (e.g. during Pre's precomputation). Not a usage error.
+struct time_limit_error : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
 } // namespace hybrid

@@ -82,3 +82,28 @@ TEST_CASE("hybrid-bench refuses bad input with exit code 1") {
     CHECK(WEXITSTATUS(run("merge --out " + out + " /nonexistent")) == 1);
     CHECK(!std::filesystem::exists(out + "/runs.jsonl"));
 }
+
+TEST_CASE("hybrid-bench shares the tools' command line: --help, --version, named mistakes") {
+    const auto dir = scratch("cli");
+    std::filesystem::create_directories(dir);
+    auto output = [&](const std::string& args, const std::string& file) {
+        const int status = std::system((tool + " " + args + " >" + dir + "/" + file + " 2>&1").c_str());
+        std::ifstream in(dir + "/" + file);
+        return std::pair(WEXITSTATUS(status), std::string((std::istreambuf_iterator<char>(in)), {}));
+    };
+    const auto [help_code, help] = output("--help", "help");
+    CHECK(help_code == 0);
+    for (const char* word : {"--instances", "--domain", "--configs", "--timeout", "--max-plans", "--memory-limit", "--jobs",
+                             "--shard", "--dry-run", "--out", "merge", "PRE+INT"})
+        CHECK(help.find(word) != std::string::npos);
+    const auto [version_code, version] = output("--version", "version");
+    CHECK(version_code == 0);
+    CHECK(version.starts_with("hybrid-bench "));
+    const auto [twice_code, twice] = output("--domain legged --domain legged --instances " + tiny + "tl-01.json --out x", "twice");
+    CHECK(twice_code == 1);
+    CHECK(twice.find("hybrid-bench: --domain is given twice") != std::string::npos);
+    const auto [jobs_code, jobs] = output("--domain legged --instances " + tiny + "tl-01.json --jobs many --out x", "jobs");
+    CHECK(jobs_code == 1);
+    CHECK(jobs.find("--jobs expects a positive integer, not 'many'") != std::string::npos);
+    std::filesystem::remove_all(dir);
+}

@@ -1,6 +1,6 @@
 // The limits of hybrid-plan, end to end: --timeout holds within 5 % in the search, in
 // Pre's precomputation, in a batch precomputation and in the lowering of a large
-// instance (the watchdog of tools/hybrid-plan/run_guard.hpp); SIGINT gives the
+// instance (the watchdog of tools/lib/hybrid_tools/cli/run_guard.hpp); SIGINT gives the
 // statistics and exit 130; --memory-limit gives partial statistics and exit 4;
 // --max-plans N gives exactly N plans; a failing --dimacs run leaves no file.
 #include <catch2/catch.hpp>

@@ -77,3 +77,19 @@ TEST_CASE("hybrid-sat --enumerate counts models", "[sat][tool]") {
     CHECK(none.exit_code == 20);
     CHECK(none.out.find("c models 0\n") != std::string::npos);
 }
+
+TEST_CASE("hybrid-sat shares the tools' command line: --help, --version, named mistakes", "[sat][tool]") {
+    const run_result help = run("--help");
+    CHECK(help.exit_code == 0);
+    for (const char* word : {"FILE.cnf", "--enumerate", "--luby", "--timeout", "--version"})
+        CHECK(help.out.find(word) != std::string::npos);
+    const run_result version = run("--version");
+    CHECK(version.exit_code == 0);
+    CHECK(version.out.starts_with("hybrid-sat "));
+    const run_result missing = run(cnf_file("php-6-5.cnf") + " --timeout");
+    CHECK(missing.exit_code == 1);
+    CHECK(missing.err.find("hybrid-sat: --timeout needs a value") != std::string::npos);
+    const run_result two = run(cnf_file("php-6-5.cnf") + " " + cnf_file("php-6-5.cnf"));
+    CHECK(two.exit_code == 1);
+    CHECK(two.err.find("more than one input file") != std::string::npos);
+}

@@ -1,3 +1,7 @@
+# The shared command-line layer of the tools (hybrid_tools/cli/).
+hybrid_add_test(tools_cli cli.cpp)
+target_link_libraries(tools_cli PRIVATE hybrid::tools)
+
 # Tests of the command-line tools, run as the user runs them: the built binary.
 if(TARGET hybrid-plan)
   foreach(part errors dump_check output dimacs)

@@ -33,6 +33,13 @@ TEST_CASE("hybrid-plan --help lists the flags and the strategy names", "[tools][
         CHECK(r.out.find(word) != std::string::npos);
 }
 
+TEST_CASE("hybrid-plan --version prints the project's version", "[tools][hybrid-plan]") {
+    const run_result r = run("--version");
+    CHECK(r.exit_code == 0);
+    CHECK(r.out.starts_with("hybrid-plan "));
+    CHECK(r.out.find('.') != std::string::npos);
+}
+
 TEST_CASE("hybrid-plan refuses each flag's bad values, naming the flag", "[tools][hybrid-plan]") {
     check_refused("--instance", "--instance needs a value");
     check_refused("--strategy all=int --mode first", "--instance FILE is required");

@@ -1,19 +1,26 @@
-// hybrid-plan on legged instances: the L_leg table (--dump-check leg) and the planners.
+// hybrid-plan on legged instances: the L_leg table (--dump-check leg), the
+// renderer and the planners.
 #include <iostream>
+
+#include <hybrid_tools/cli/plan_run.hpp>
 
 #include "legged/domain.hpp"
 #include "legged/load.hpp"
+#include "render/render.hpp"
 
 #include "cell_pair_table.hpp"
-#include "plan_instance.hpp"
+#include "request.hpp"
 
 int hybrid_plan::run_legged(const nlohmann::json& file, const request& r) {
     const legged::instance in = legged::parse_instance(file, r.instance_path);
-    if (!r.dump_check) return plan_instance<legged::domain>(in, r);
-
-    if (*r.dump_check != "leg") refuse_dump_check(*r.dump_check, hybrid::check_names<legged::domain>(), "leg");
-    print_cell_pair_table<legged::cell>(std::cout, in.width, in.height, [&](legged::cell leg, legged::cell cm) {
-        return legged::leg_in_reach(in.geo, leg, cm);
-    });
-    return exit_completed;
+    hybrid::cli::plan_hooks<legged::domain> hooks;
+    hooks.render = [](const std::string& path, const legged::instance& i, const hybrid::model::ground_problem& g,
+                      const hybrid::plan& p) { hybrid::render::write_rendering(path, i, g, p); };
+    hooks.dump_check = [](const std::string& name, const legged::instance& i, std::ostream& out) {
+        if (name != "leg") refuse_dump_check(name, hybrid::check_names<legged::domain>(), "leg");
+        print_cell_pair_table<legged::cell>(out, i.width, i.height, [&](legged::cell leg, legged::cell cm) {
+            return legged::leg_in_reach(i.geo, leg, cm);
+        });
+    };
+    return hybrid::cli::run_plan<legged::domain>(in, r, hooks);
 }

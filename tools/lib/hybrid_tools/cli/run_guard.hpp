@@ -19,12 +19,12 @@
 
 #include <sys/resource.h>
 
-#include <hybrid_tools/peak_rss.hpp>
+#include "../peak_rss.hpp"
 
 #include "json_output.hpp"
-#include "request.hpp"
+#include "errors.hpp"
 
-namespace hybrid_plan {
+namespace hybrid::cli {
 
 class run_guard {
     using clock = std::chrono::steady_clock;
@@ -78,7 +78,7 @@ public:
         out["time_first"] = first < 0 ? json_object() : json_object(first);
         out["time_all"] = elapsed();
         out["plans"] = plans_.load();
-        out["peak_rss_mb"] = hybrid::tools::peak_rss_mb();
+        out["peak_rss_mb"] = tools::peak_rss_mb();
         out["timed_out"] = std::string(reason) == "timed_out";
         out["memory_out"] = std::string(reason) == "memory_out";
         out["interrupted"] = std::string(reason) == "interrupted";
@@ -114,4 +114,4 @@ private:
     json_object head_;
 };
 
-} // namespace hybrid_plan
+} // namespace hybrid::cli

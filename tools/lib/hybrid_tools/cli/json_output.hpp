@@ -4,7 +4,7 @@
 
 #include <hybrid/stats.hpp>
 
-namespace hybrid_plan {
+namespace hybrid::cli {
 
 /// Members in the order written, so that the output reads top-down.
 using json_object = nlohmann::ordered_json;
@@ -41,4 +41,4 @@ inline void write_statistics(json_object& out, const hybrid::statistics& s) {
                      {"precompute_time", s.precompute_seconds}};
 }
 
-} // namespace hybrid_plan
+} // namespace hybrid::cli
