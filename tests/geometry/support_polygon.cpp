@@ -2,6 +2,7 @@
 
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <vector>
 
 using hybrid::geometry::strictly_inside_support;
@@ -66,4 +67,21 @@ TEST_CASE("too many feet", "[geometry][support_polygon]") {
     CHECK_THROWS_AS(inside(many, {5, 5}), hybrid::usage_error);
     many.pop_back();
     CHECK(inside(many, {5, 5}));
+}
+
+TEST_CASE("support_hull: the corners of the hull, once each, an interior point left out", "[geometry][support_polygon]") {
+    using hybrid::geometry::support_hull;
+    const std::vector<P> feet{{1, 1}, {3, 1}, {2, 2}, {1, 3}, {3, 3}};  // (2, 2) is inside
+    auto hull = support_hull(feet);
+    REQUIRE(hull.size() == 4);
+    auto sorted = hull;
+    std::sort(sorted.begin(), sorted.end());
+    CHECK(sorted == std::vector<P>{{1, 1}, {1, 3}, {3, 1}, {3, 3}});
+    // Consecutive corners are hull edges: every foot lies on one side of each (clockwise: right or on it).
+    for (std::size_t i = 0; i < hull.size(); ++i) {
+        const P a = hull[i], b = hull[(i + 1) % hull.size()];
+        for (const P& f : feet) CHECK((b[0] - a[0]) * (f[1] - a[1]) - (b[1] - a[1]) * (f[0] - a[0]) <= 0);
+    }
+    CHECK(support_hull(std::vector<P>{{0, 0}, {2, 0}, {0, 2}}).size() == 3);
+    CHECK_THROWS_AS(support_hull(std::vector<P>(17, P{0, 0})), hybrid::usage_error);
 }

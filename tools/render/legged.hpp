@@ -7,14 +7,11 @@
 #include <cmath>
 #include <vector>
 
-// The domain first: its support-polygon header brings in Boost.Geometry's hull
-// with Boost 1.74's deprecation notes silenced.
-#include "legged/domain.hpp"
+#include <array>
 
-#include <boost/geometry/algorithms/convex_hull.hpp>
-#include <boost/geometry/geometries/multi_point.hpp>
-#include <boost/geometry/geometries/point_xy.hpp>
-#include <boost/geometry/geometries/ring.hpp>
+#include <hybrid/geometry/support_polygon.hpp>
+
+#include "legged/domain.hpp"
 
 #include "history.hpp"
 #include "scene.hpp"
@@ -24,15 +21,12 @@ namespace hybrid::render {
 namespace detail {
 inline point at(legged::cell c) { return {double(c.x), double(c.y)}; }
 
-/// The convex hull of the feet, counter-clockwise, without the closing point.
+/// The support polygon of the feet, as the library computes it (geometry/support_polygon.hpp).
 inline std::vector<point> hull_of(const std::vector<legged::cell>& feet) {
-    using xy = boost::geometry::model::d2::point_xy<double>;
-    boost::geometry::model::multi_point<xy> pts;
-    for (auto c : feet) pts.emplace_back(c.x, c.y);
-    boost::geometry::model::ring<xy, false, false> hull;
-    boost::geometry::convex_hull(pts, hull);
+    std::vector<std::array<double, 2>> pts;
+    for (auto c : feet) pts.push_back({double(c.x), double(c.y)});
     std::vector<point> out;
-    for (const auto& p : hull) out.push_back({p.x(), p.y()});
+    for (const auto& p : hybrid::geometry::support_hull(pts)) out.push_back({p[0], p[1]});
     return out;
 }
 

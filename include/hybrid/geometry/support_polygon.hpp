@@ -1,11 +1,12 @@
 #pragma once
 // Strict support-polygon test with Boost.Geometry: is a point strictly inside the
 // convex hull of a set of 2-D points (the grounded feet)? Used by the legged domain's
-// L_bal (docs/domains/legged.md).
+// L_bal (docs/domains/legged.md); the hull itself is what the plan viewer draws.
 #include <array>
 #include <cstddef>
 #include <span>
 #include <string>
+#include <vector>
 
 #include <hybrid/error.hpp>
 
@@ -50,6 +51,24 @@ inline double cross(const std::array<double, 2>& o, const std::array<double, 2>&
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
 }
 } // namespace detail
+
+/// The convex hull of `feet` (Boost.Geometry `convex_hull`): its corners in
+/// clockwise order, without the closing point; what the support polygon is
+/// drawn as. More than `max_support_points` feet is a `hybrid::usage_error`.
+inline std::vector<std::array<double, 2>> support_hull(std::span<const std::array<double, 2>> feet) {
+    if (feet.size() > max_support_points)
+        throw hybrid::usage_error("support_hull: " + std::to_string(feet.size()) + " points, at most " +
+                                  std::to_string(max_support_points));
+    detail::support_points points;
+    for (const auto& f : feet)
+        points.emplace_back(f[0], f[1]);
+    detail::support_ring hull;
+    boost::geometry::convex_hull(points, hull);
+    std::vector<std::array<double, 2>> out;
+    for (std::size_t i = 0; i + 1 < hull.size(); ++i)  // the ring is closed: its last point is its first
+        out.push_back({hull[i].x(), hull[i].y()});
+    return out;
+}
 
 /// Whether `point` lies strictly inside the convex hull of `feet`: Boost.Geometry
 /// `convex_hull`, then `within` (the boundary does not count). A hull without interior —
