@@ -1,4 +1,6 @@
 hybrid_add_test(bench_label label.cpp)
+hybrid_add_test(bench_tables tables.cpp)
+target_link_libraries(bench_tables PRIVATE hybrid::tools)
 hybrid_add_test(bench_sweep sweep.cpp)
 target_link_libraries(bench_sweep PRIVATE hybrid::tools)
 if(TARGET hybrid-bench)

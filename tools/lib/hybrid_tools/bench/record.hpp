@@ -40,6 +40,8 @@ struct run_record {
     statistics stats;
     /// Stopped by the time or the memory limit (what the tables count in brackets).
     bool stopped() const { return status == run_status::timeout || status == run_status::memory_out; }
+    /// An ALL run that stopped at max_plans: its plan count is a lower bound, not the total.
+    bool capped() const { return status == run_status::ok && mode == mode::all && max_plans > 0 && stats.plans >= max_plans; }
 };
 
 /// The JSON of the benchmark files: members in the order written.
@@ -162,6 +164,7 @@ inline std::string to_json_line(const run_record& r) {
                  {"max_plans", r.max_plans},
                  {"status", status_name(r.status)}};
     if (r.status == run_status::error) line["error"] = r.error;
+    line["capped"] = r.capped();  // derived, for readers of the file; not read back
     json stats = to_json(r.stats);
     for (auto& [key, value] : stats.items()) line[key] = std::move(value);
     return line.dump();

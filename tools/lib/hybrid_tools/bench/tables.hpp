@@ -1,8 +1,10 @@
 #pragma once
 // The paper's Table I (efficiency) and Table II (solution quality) in
 // Markdown: one row per configuration, values averaged over the domain's
-// instances. A run stopped by its time or memory limit enters the average
-// with what it reached (a lower bound) and is counted in brackets.
+// instances, and beside them the same runs per instance (an average of 2, 250
+// and 144 plans says little). A run stopped by its time or memory limit enters
+// the average with what it reached (a lower bound) and is counted in
+// brackets; an ALL run that stopped at max_plans is marked capped.
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -30,15 +32,17 @@ template <class Value, class Counts = bool (*)(const run_record&)>
 std::string mean_cell(const domain_runs& d, const std::string& config, mode m, Value value,
                       Counts counts = [](const run_record&) { return true; }) {
     double sum = 0;
-    int n = 0, stopped = 0;
+    int n = 0, stopped = 0, capped = 0;
     for (const auto* r : d.runs)
         if (r->config == config && r->mode == m && r->status != run_status::error && counts(*r)) {
             sum += value(*r);
             ++n;
             stopped += r->stopped();
+            capped += r->capped();
         }
     if (n == 0) return "–";
-    return number(sum / n) + (stopped ? " [" + std::to_string(stopped) + "]" : "");
+    return number(sum / n) + (stopped ? " [" + std::to_string(stopped) + "]" : "") +
+           (capped ? " {" + std::to_string(capped) + "}" : "");
 }
 
 template <class Value> std::string first_all_cell(const domain_runs& d, const std::string& config, Value value) {
@@ -55,6 +59,49 @@ inline std::string limits_line(const domain_runs& d) {
            " per run, ALL capped at " + std::to_string(r->max_plans) + " plans" + errors + ".";
 }
 
+/// How a run ended, as a cell suffix: nothing for a complete run.
+inline std::string run_mark(const run_record& r) {
+    switch (r.status) {
+    case run_status::timeout: return " (timeout)";
+    case run_status::memory_out: return " (memory)";
+    case run_status::error: return " (error)";
+    case run_status::ok: break;
+    }
+    return r.capped() ? " (capped)" : "";
+}
+
+/// One row per instance, one column per configuration: the ALL run's time, plans
+/// and infeasible candidates, and the FIRST run's time, each marked as it ended.
+inline std::string per_instance_table(const domain_runs& d) {
+    std::string md = "| instance |";
+    std::string rule = "|---|";
+    for (const auto& c : d.configs) {
+        md += " " + c + " |";
+        rule += "---:|";
+    }
+    md += "\n" + rule + "\n";
+    for (const auto& i : d.instances) {
+        md += "| " + i + " |";
+        for (const auto& c : d.configs) {
+            std::string cell;
+            if (const auto* f = d.find(i, c, mode::first)) {
+                if (f->status == run_status::error) cell += "FIRST –" + run_mark(*f);
+                else cell += "FIRST " + (f->stats.time_first >= 0 ? number(f->stats.time_first) + " s" : std::string("none")) +
+                             run_mark(*f);
+            }
+            if (const auto* a = d.find(i, c, mode::all)) {
+                if (!cell.empty()) cell += "<br>";
+                if (a->status == run_status::error) cell += "ALL –" + run_mark(*a);
+                else cell += "ALL " + number(a->stats.time_all) + " s, " + std::to_string(a->stats.plans) + " plans, " +
+                             std::to_string(a->stats.infeasible_all) + " infeasible" + run_mark(*a);
+            }
+            md += " " + (cell.empty() ? std::string("–") : cell) + " |";
+        }
+        md += "\n";
+    }
+    return md;
+}
+
 } // namespace detail
 
 inline std::string markdown_tables(const std::vector<run_record>& records) {
@@ -63,8 +110,9 @@ inline std::string markdown_tables(const std::vector<run_record>& records) {
     for (const auto& d : group_by_domain(records)) {
         md += "## " + d.domain + "\n\n" + detail::limits_line(d) +
               " Cells are FIRST / ALL, averaged over the instances; [k]: k runs stopped by the time or "
-              "memory limit (their values are what was reached by then). Feasible % is averaged over the runs "
-              "that generated at least one candidate.\n\n";
+              "memory limit (their values are what was reached by then); {k}: k ALL runs capped at the plan "
+              "limit (their plan counts are lower bounds). Feasible % is averaged over the runs "
+              "that generated at least one candidate. The runs of each instance follow the two tables.\n\n";
         md += "### Table I — efficiency (" + d.domain + ")\n\n";
         md += "| configuration | time (s) | low-level time (s) | low-level checks | peak memory (MB) |\n";
         md += "|---|---:|---:|---:|---:|\n";
@@ -87,7 +135,7 @@ inline std::string markdown_tables(const std::vector<run_record>& records) {
                   }) + " | " + detail::mean_cell(d, c, mode::all, [](const run_record& r) { return r.stats.feasible_pct; },
                                                  [](const run_record& r) { return r.stats.plans + r.stats.infeasible_all > 0; }) +
                   " |\n";
-        md += "\n";
+        md += "\n### Per instance (" + d.domain + ")\n\n" + detail::per_instance_table(d) + "\n";
     }
     return md;
 }
