@@ -2,7 +2,9 @@
 // Peak resident memory is a property of the process, not of the library: the
 // tools measure it (getrusage) and fill statistics::peak_rss_mb.
 #include <sys/resource.h>
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::tools {
 
 /// Peak resident set of this process, in MiB.
@@ -13,3 +15,4 @@ inline double peak_rss_mb() {
 }
 
 } // namespace hybrid::tools
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "record.hpp"
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::bench {
 
 struct domain_runs {
@@ -43,3 +45,4 @@ inline std::vector<domain_runs> group_by_domain(const std::vector<run_record>& r
 }
 
 } // namespace hybrid::bench
+HYBRID_GCC_FALSE_POSITIVES_ON

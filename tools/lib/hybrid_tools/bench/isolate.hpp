@@ -21,8 +21,10 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <hybrid/detail/gcc_false_positives.hpp>
 
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::bench {
 
 struct child_limits {
@@ -188,3 +190,4 @@ private:
 };
 
 } // namespace hybrid::bench
+HYBRID_GCC_FALSE_POSITIVES_ON

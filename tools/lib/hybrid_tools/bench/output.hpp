@@ -14,7 +14,9 @@
 #include "plots.hpp"
 #include "record.hpp"
 #include "tables.hpp"
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::bench {
 
 inline void write_atomically(const std::string& path, const std::string& text) {
@@ -76,3 +78,4 @@ inline std::vector<run_record> merge_runs(const std::vector<std::vector<run_reco
 }
 
 } // namespace hybrid::bench
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -17,7 +17,9 @@
 
 #include "group.hpp"
 #include "tables.hpp"
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::bench {
 
 namespace detail {
@@ -165,3 +167,4 @@ inline bool write_plots(const std::vector<run_record>& records, const std::strin
 }
 
 } // namespace hybrid::bench
+HYBRID_GCC_FALSE_POSITIVES_ON

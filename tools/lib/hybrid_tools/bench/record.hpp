@@ -14,7 +14,9 @@
 #include <hybrid/error.hpp>
 #include <hybrid/stats.hpp>
 #include <hybrid/strategy/options.hpp>
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::bench {
 
 /// How a run ended.
@@ -220,3 +222,4 @@ inline std::string csv_row(const run_record& r) {
 }
 
 } // namespace hybrid::bench
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -18,7 +18,9 @@
 
 #include "isolate.hpp"
 #include "record.hpp"
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::bench {
 
 struct sweep_options {
@@ -156,3 +158,4 @@ std::vector<run_record> sweep(const std::string& domain, const std::vector<confi
 }
 
 } // namespace hybrid::bench
+HYBRID_GCC_FALSE_POSITIVES_ON

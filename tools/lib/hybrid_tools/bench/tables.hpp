@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "group.hpp"
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::bench {
 
 namespace detail {
@@ -141,3 +143,4 @@ inline std::string markdown_tables(const std::vector<run_record>& records) {
 }
 
 } // namespace hybrid::bench
+HYBRID_GCC_FALSE_POSITIVES_ON

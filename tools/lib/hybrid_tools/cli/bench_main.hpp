@@ -22,7 +22,9 @@
 #include "../bench/sweep.hpp"
 #include "bench_request.hpp"
 #include "errors.hpp"
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::cli {
 
 template <class D, class Load, class Types>
@@ -50,3 +52,4 @@ int bench_main(int argc, char** argv, const std::string& domain, Load load, Type
 }
 
 } // namespace hybrid::cli
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -12,7 +12,9 @@
 #include "../bench/sweep.hpp"
 #include "command_line.hpp"
 #include "errors.hpp"
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::cli {
 
 struct bench_request {
@@ -122,3 +124,4 @@ inline void write_bench_outputs(const std::string& tool, const std::vector<bench
 }
 
 } // namespace hybrid::cli
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -16,7 +16,9 @@
 
 #include "errors.hpp"
 #include "version.hpp"
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::cli {
 
 class command_line {
@@ -131,3 +133,4 @@ inline std::vector<std::string> split_list(std::string_view text) {
 }
 
 } // namespace hybrid::cli
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -14,7 +14,9 @@
 #include <string_view>
 
 #include <hybrid/error.hpp>
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::cli {
 
 inline constexpr int exit_completed = 0;      ///< the run completed, with plans or without
@@ -83,3 +85,4 @@ template <class Body> int run_tool(std::string_view tool, Body&& body, const std
 }
 
 } // namespace hybrid::cli
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -21,7 +21,9 @@
 #include <nlohmann/json.hpp>
 
 #include <hybrid/error.hpp>
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::cli {
 
 class instance_reader {
@@ -127,3 +129,4 @@ private:
 };
 
 } // namespace hybrid::cli
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -3,7 +3,9 @@
 #include <nlohmann/json.hpp>
 
 #include <hybrid/stats.hpp>
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::cli {
 
 /// Members in the order written, so that the output reads top-down.
@@ -42,3 +44,4 @@ inline void write_statistics(json_object& out, const hybrid::statistics& s) {
 }
 
 } // namespace hybrid::cli
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -14,7 +14,9 @@
 
 #include "plan_request.hpp"
 #include "plan_run.hpp"
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::cli {
 
 /// `load(path)` returns the domain's instance, or throws hybrid::input_error naming the file.
@@ -34,3 +36,4 @@ int plan_main(int argc, char** argv, Load load, const plan_hooks<D>& hooks = {},
 }
 
 } // namespace hybrid::cli
+HYBRID_GCC_FALSE_POSITIVES_ON

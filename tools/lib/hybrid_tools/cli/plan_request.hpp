@@ -10,7 +10,9 @@
 
 #include "command_line.hpp"
 #include "errors.hpp"
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::cli {
 
 struct plan_request {
@@ -132,3 +134,4 @@ inline plan_request parse_plan_command_line(int argc, const char* const* argv, c
 }
 
 } // namespace hybrid::cli
+HYBRID_GCC_FALSE_POSITIVES_ON

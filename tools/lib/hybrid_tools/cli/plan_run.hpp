@@ -21,7 +21,9 @@
 #include "json_output.hpp"
 #include "plan_request.hpp"
 #include "run_guard.hpp"
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::cli {
 
 /// What a domain may add to its planning tool.
@@ -159,3 +161,4 @@ inline void arm(run_guard& guard, plan_request& r) {
 }
 
 } // namespace hybrid::cli
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -23,7 +23,9 @@
 
 #include "json_output.hpp"
 #include "errors.hpp"
+#include <hybrid/detail/gcc_false_positives.hpp>
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::cli {
 
 class run_guard {
@@ -115,3 +117,4 @@ private:
 };
 
 } // namespace hybrid::cli
+HYBRID_GCC_FALSE_POSITIVES_ON
