@@ -87,6 +87,18 @@ foreach(mode find_package add_subdirectory)
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
 endforeach()
 
+# A user's own domain (warehouse/): its planning tool and benchmark from hybrid::tools,
+# built against the installed package with -Werror; ALL counts against BFS.
+add_test(NAME packaging_warehouse
+  COMMAND ${CMAKE_COMMAND}
+    -DHYBRID_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/warehouse
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/warehouse
+    -DGENERATOR=${CMAKE_GENERATOR}
+    -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/warehouse.cmake)
+set_tests_properties(packaging_warehouse PROPERTIES LABELS "packaging;slow" RESOURCE_LOCK hybrid_build_tree TIMEOUT 3000)
+
 # Installing reads the build tree, which the header tests may be regenerating.
 set_tests_properties(packaging_consumer_find_package PROPERTIES RESOURCE_LOCK hybrid_build_tree)
 

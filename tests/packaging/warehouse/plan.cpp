@@ -1,0 +1,6 @@
+// warehouse-plan: hybrid-plan for the warehouse domain.
+#include <hybrid_tools/cli/plan_main.hpp>
+
+#include "load.hpp"
+
+int main(int argc, char** argv) { return hybrid::cli::plan_main<warehouse::domain>(argc, argv, warehouse::load_instance); }
