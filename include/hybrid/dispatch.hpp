@@ -1,98 +1,70 @@
 #pragma once
-// Run-time choice among compile-time planners: every assignment of the eight
-// strategy choices (strategy/spec.hpp) to the domain's checks is instantiated
-// as its own planner<Domain, Policies...>, and solve_with picks the one that
-// a run-time assignment names. With k checks that is 8^k planners; they share
-// the two search engines (with and without the Interleaved propagator), so
-// each one costs little to compile. A user who wants one combination only
-// writes the planner type directly (planner.hpp).
+// Run-time choice among compile-time planners, for tools: every assignment of
+// the catalogue's strategies (strategy/catalogue.hpp) to the domain's checks
+// is its own planner<Domain, Policies...>, and a run-time assignment picks one.
+// Type erasure sits here, at the tool boundary, and nowhere in the planners:
+//
+//     auto p = hybrid::make_planner<legged::domain>(instance, hybrid::parse_strategy_spec(spec, names));
+//     hybrid::solve_result r = p->solve(options);
+//
+// With k checks that is 8^k planner types; a user who wants one combination
+// writes its planner type directly (planner.hpp) and instantiates one.
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
 #include <vector>
 
 #include "planner.hpp"
+#include "strategy/catalogue.hpp"
 #include "strategy/spec.hpp"
 
 namespace hybrid {
 
 namespace detail {
 
-template <class C, int Choice> struct policy_for;
-template <class C> struct policy_for<C, 0> { using type = void; };
-template <class C> struct policy_for<C, 1> { using type = Pre<C>; };
-template <class C> struct policy_for<C, 2> { using type = Interleaved<C>; };
-template <class C> struct policy_for<C, 3> { using type = Interleaved<C, lookahead::on>; };
-template <class C> struct policy_for<C, 4> { using type = Filter<C>; };
-template <class C> struct policy_for<C, 5> { using type = Replan<C>; };
-template <class C> struct policy_for<C, 6> { using type = Replan<C, replan_mode::incremental>; };
-template <class C> struct policy_for<C, 7> { using type = Replan<C, replan_mode::batch>; };
-
-inline int choice_index(const strategy_choice& c) {
-    switch (c.kind) {
-    case strategy_kind::none: return 0;
-    case strategy_kind::pre: return 1;
-    case strategy_kind::interleaved: return c.lookahead ? 3 : 2;
-    case strategy_kind::filter: return 4;
-    case strategy_kind::replan: return c.mode == replan_mode::restart ? 5 : c.mode == replan_mode::incremental ? 6 : 7;
-    }
-    return 0;
-}
-
 template <class D, class Policies> struct planner_of;
 template <class D, class... P> struct planner_of<D, list<P...>> { using type = planner<D, P...>; };
 
-template <class List, class P> struct append { using type = List; };
-template <class... T, class P>
-    requires(!std::is_void_v<P>)
-struct append<list<T...>, P> { using type = list<T..., P>; };
+template <class List, class P> struct append;
+template <class... T, class P> struct append<list<T...>, P> { using type = list<T..., P>; };
 
-template <class... P> constexpr bool replan_modes_agree() {
-    bool seen = false, ok = true;
-    replan_mode m{};
-    [[maybe_unused]] auto test = [&]<class Q>(Q*) {
-        if constexpr (Q::kind == strategy_kind::replan) {
-            if (seen && Q::mode != m) ok = false;
-            seen = true;
-            m = Q::mode;
-        }
-    };
-    (test(static_cast<P*>(nullptr)), ...);
-    return ok;
-}
-template <class L> struct modes_agree;
-template <class... P> struct modes_agree<list<P...>> : std::bool_constant<replan_modes_agree<P...>()> {};
+template <class L> struct composable;
+template <class D, class... P> struct composable<planner_of<D, list<P...>>> {
+    static constexpr bool value = [] {
+        std::array<strategy_choice, sizeof...(P) + 1> c{strategy::choice_of<P>()...};
+        return strategy::replan_modes_agree(c.data(), c.data() + sizeof...(P));
+    }();
+};
 
-/// Walks the checks, choosing a policy for each from the run-time choices.
+/// Walks the checks, choosing a catalogue policy for each from the run-time choices.
 template <class D, class Remaining, class Chosen> struct dispatcher;
-template <class D, class Chosen> struct dispatcher<D, list<>, Chosen> {
-    template <class F> static auto run(const std::vector<strategy_choice>&, std::size_t, F&& f) {
-        if constexpr (modes_agree<Chosen>::value)
-            return f(static_cast<typename planner_of<D, Chosen>::type*>(nullptr));
-        else
-            return f(static_cast<typename planner_of<D, list<>>::type*>(nullptr));  // refused by parse_strategy_spec
+template <class D, class... Chosen> struct dispatcher<D, list<>, list<Chosen...>> {
+    template <class F> static auto run(const std::vector<strategy_choice>&, std::size_t, F& f) {
+        using P = planner<D, Chosen...>;
+        if constexpr (composable<planner_of<D, list<Chosen...>>>::value) {
+            return f(static_cast<P*>(nullptr));
+        } else {
+            // A composition the rules refuse never runs (not even as a planner that checks nothing).
+            throw usage_error("all Replan checks of one planner must use the same mode (repl, repl-inc or repl-batch)");
+            return f(static_cast<planner<D>*>(nullptr));  // the result type of the others
+        }
     }
 };
 template <class D, class C, class... Rest, class Chosen> struct dispatcher<D, list<C, Rest...>, Chosen> {
-    template <class F> static auto run(const std::vector<strategy_choice>& choices, std::size_t k, F&& f) {
-        return pick(choices, k, f, std::make_integer_sequence<int, 8>{});
+    template <class F> static auto run(const std::vector<strategy_choice>& choices, std::size_t k, F& f) {
+        return pick(choices, k, f, std::make_index_sequence<strategy::catalogue_size>{});
     }
-    template <class F, int... I>
-    static auto pick(const std::vector<strategy_choice>& choices, std::size_t k, F& f,
-                               std::integer_sequence<int, I...>) {
-        using result = std::remove_cvref_t<decltype(dispatcher<D, list<Rest...>, Chosen>::run(choices, k + 1, f))>;
-        const int want = choice_index(choices[k]);
+    template <std::size_t I> using next = dispatcher<D, list<Rest...>, typename append<Chosen, at_t<strategy::catalogue<C>, I>>::type>;
+    template <class F, std::size_t... I>
+    static auto pick(const std::vector<strategy_choice>& choices, std::size_t k, F& f, std::index_sequence<I...>) {
+        using result = decltype(next<0>::run(choices, k + 1, f));
+        const std::size_t want = strategy::catalogue_index(choices[k]);
         if constexpr (std::is_void_v<result>) {
-            ((want == I ? (dispatcher<D, list<Rest...>, typename append<Chosen, typename policy_for<C, I>::type>::type>::run(
-                               choices, k + 1, f),
-                           0)
-                        : 0),
-             ...);
+            ((want == I ? (next<I>::run(choices, k + 1, f), 0) : 0), ...);
         } else {
             std::optional<result> out;
-            ((want == I ? (out.emplace(dispatcher<D, list<Rest...>,
-                                                  typename append<Chosen, typename policy_for<C, I>::type>::type>::run(
-                               choices, k + 1, f)),
-                           0)
-                        : 0),
-             ...);
+            ((want == I ? (out.emplace(next<I>::run(choices, k + 1, f)), 0) : 0), ...);
             return std::move(*out);
         }
     }
@@ -106,6 +78,44 @@ template <class D, class F> auto with_planner(const std::vector<strategy_choice>
     if (choices.size() != size_v<typename D::checks>)
         throw usage_error("with_planner: one strategy choice per check of the domain is needed");
     return detail::dispatcher<D, typename D::checks, list<>>::run(choices, 0, f);
+}
+
+/// A planner whose composition was chosen at run time.
+template <class D> class any_planner {
+public:
+    virtual ~any_planner() = default;
+    virtual solve_result solve(const solve_options& opt = {}) const = 0;
+    virtual void write_dimacs(std::ostream& out, const solve_options& opt = {}) const = 0;
+    virtual std::optional<std::string> validate(const plan& p, bool with_checks = true) const = 0;
+    virtual strategy::strategy_table strategies() const = 0;
+    virtual const model::ground_problem& problem() const = 0;
+    virtual const typename D::instance& instance() const = 0;
+};
+
+namespace detail {
+template <class P> class erased_planner final : public any_planner<typename P::domain> {
+public:
+    explicit erased_planner(const typename P::instance_type& in) : p_(in) {}
+    solve_result solve(const solve_options& opt) const override { return p_.solve(opt); }
+    void write_dimacs(std::ostream& out, const solve_options& opt) const override { p_.write_dimacs(out, opt); }
+    std::optional<std::string> validate(const plan& p, bool with_checks) const override {
+        return p_.validate(p, with_checks);
+    }
+    strategy::strategy_table strategies() const override { return P::strategies(); }
+    const model::ground_problem& problem() const override { return p_.problem(); }
+    const typename P::instance_type& instance() const override { return p_.instance(); }
+
+private:
+    P p_;
+};
+} // namespace detail
+
+/// The planner that the choices (one per check of D, e.g. from parse_strategy_spec) name.
+template <class D>
+std::unique_ptr<any_planner<D>> make_planner(const typename D::instance& in, const std::vector<strategy_choice>& choices) {
+    return with_planner<D>(choices, [&]<class P>(P*) -> std::unique_ptr<any_planner<D>> {
+        return std::make_unique<detail::erased_planner<P>>(in);
+    });
 }
 
 /// The check names of a domain, in order (the names SPEC strings use).

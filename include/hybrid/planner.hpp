@@ -1,5 +1,5 @@
 #pragma once
-// hybrid::planner<Domain, Policies...> — one specialised planner per
+// hybrid::planner<Domain, [Search,] Policies...> — one specialised planner per
 // composition of strategy policies:
 //
 //     using planner = hybrid::planner<legged::domain,
@@ -8,49 +8,88 @@
 //     auto result = planner{instance}.solve({.mode = hybrid::mode::all, .max_plans = 10000});
 //
 // The domain is lowered once, at construction. The composition is checked at
-// compile time (one sentence per mistake, strategy/composition.hpp) and fixed
-// as a table of constants; each solve runs the search of strategy/engine.hpp,
-// which is compiled once per domain, so that many compositions stay cheap to
-// build (hybrid-plan instantiates 8^k of them, dispatch.hpp).
+// compile time (one sentence per mistake, strategy/composition.hpp); each solve
+// runs the search template's engine for exactly these policies (the SAT search,
+// search/sat.hpp, unless a search template is given first), which calls the
+// hooks the policies have and nothing else (strategy/engine.hpp).
+#include <optional>
 #include <ostream>
+#include <string>
 
-#include "encode/encoder.hpp"
 #include "model/lower.hpp"
 #include "model/validate.hpp"
 #include "sat/dimacs.hpp"
+#include "search/kind.hpp"
+#include "search/sat.hpp"
 #include "strategy/composition.hpp"
-#include "strategy/engine.hpp"
 #include "strategy/options.hpp"
+#include "strategy/table.hpp"
 
 namespace hybrid {
 
-template <class D, class... Policies> class planner {
+namespace detail {
+template <class First, class... Rest> struct split_search {
+    using search = hybrid::search::sat;
+    template <class D> using composition = strategy::composition<D, First, Rest...>;
+    template <class D> using engine = search::template engine<D, First, Rest...>;
+};
+template <class First, class... Rest>
+    requires search::search_template<First>
+struct split_search<First, Rest...> {
+    using search = First;
+    template <class D> using composition = strategy::composition<D, Rest...>;
+    template <class D> using engine = search::template engine<D, Rest...>;
+};
+template <class... A> struct search_of : split_search<A...> {};
+template <> struct search_of<> {
+    using search = hybrid::search::sat;
+    template <class D> using composition = strategy::composition<D>;
+    template <class D> using engine = search::template engine<D>;
+};
+} // namespace detail
+
+template <class D, class... Args> class planner {
     static_assert(check_domain<D>());
-    using composition = strategy::composition<D, Policies...>;
+    using split = detail::search_of<Args...>;
+    using composition = typename split::template composition<D>;
+    static_assert(sizeof(composition) > 0);  // instantiating the composition checks its rules, each a sentence
 
 public:
     using domain = D;
     using instance_type = typename D::instance;
+    using search_type = typename split::search;
+    /// The engine each solve runs: what this composition compiles to.
+    using engine_type = typename split::template engine<D>;
 
     explicit planner(const instance_type& in) : in_(in), ground_(model::lower<D>(in)) {}
 
     /// The strategy each check of the domain gets in this planner.
     static strategy::strategy_table strategies() {
         strategy::strategy_table t;
-        t.kinds.assign(composition::kinds.begin(), composition::kinds.end());
-        t.lookahead.assign(composition::lookaheads.begin(), composition::lookaheads.end());
-        t.mode = composition::mode;
+        for (std::size_t k = 0; k < composition::num_checks; ++k) {
+            const auto& c = composition::choices[k];
+            t.kinds.push_back(c.kind);
+            t.lookahead.push_back(c.lookahead);
+            if (c.kind == strategy_kind::replan) t.mode = c.mode;
+            t.names.emplace_back(composition::names[k]);
+        }
         return t;
     }
 
     solve_result solve(const solve_options& opt = {}) const {
-        strategy::engine<D> e(in_, ground_, strategies(), opt);
-        return e.run(makespan(opt));
+        if constexpr (composition::valid) {  // otherwise the composition's own message is the one error
+            engine_type e(in_, ground_, opt);
+            return e.run(makespan(opt));
+        } else {
+            return {};
+        }
     }
 
     /// The CNF of the problem at the makespan: encoding, Pre's constraints, goal.
-    void write_dimacs(std::ostream& out, const solve_options& opt = {}) const {
-        strategy::engine<D> e(in_, ground_, strategies(), opt);
+    void write_dimacs(std::ostream& out, const solve_options& opt = {}) const
+        requires requires(engine_type& e) { e.formula(0); }
+    {
+        engine_type e(in_, ground_, opt);
         auto buf = e.formula(makespan(opt));
         sat::write_dimacs(out, sat::cnf{buf.num_vars, buf.clauses()});
     }

@@ -40,9 +40,4 @@ struct statistics {
     std::string stop_reason;   ///< what stopped the run early, in words
 };
 
-inline const char* strategy_name(int kind) {
-    static const char* names[] = {"none", "pre", "int", "filt", "repl"};
-    return names[kind];
-}
-
 } // namespace hybrid

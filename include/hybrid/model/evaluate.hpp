@@ -3,6 +3,7 @@
 // a ground check belongs to (a runtime kind to its compile-time type).
 #include <cstdint>
 #include <span>
+#include <type_traits>
 #include <vector>
 
 #include "check.hpp"
@@ -12,25 +13,36 @@
 namespace hybrid::model {
 
 /// The values a ground check reads in `state` (one per input).
-inline void read_inputs(const ground_check& c, const std::vector<bool>& state, std::vector<int>& values) {
+template <class Holds>
+    requires std::is_invocable_r_v<bool, Holds&, std::int32_t>
+void read_inputs(const ground_check& c, Holds&& holds, std::vector<int>& values) {
     values.clear();
     for (const auto& in : c.inputs) {
         if (in.size == 0) {
-            values.push_back(state[in.first] ? 1 : 0);
+            values.push_back(holds(in.first) ? 1 : 0);
         } else {
             int v = 0;
-            while (v < in.size && !state[in.first + v]) ++v;
+            while (v < in.size && !holds(in.first + v)) ++v;
             values.push_back(v);
         }
     }
     c.canonicalize(values);
 }
+inline void read_inputs(const ground_check& c, const std::vector<bool>& state, std::vector<int>& values) {
+    read_inputs(c, [&](std::int32_t a) { return static_cast<bool>(state[a]); }, values);
+}
 
-/// Whether the ground check applies to `state` (all its guards hold).
-inline bool applies(const ground_check& c, const std::vector<bool>& state) {
+/// Whether the ground check applies (all its guards hold) in the state where
+/// atom a has the value holds(a).
+template <class Holds>
+    requires std::is_invocable_r_v<bool, Holds&, std::int32_t>
+bool applies(const ground_check& c, Holds&& holds) {
     for (literal g : c.guards)
-        if (state[g.index] == g.negated) return false;
+        if (holds(g.index) == g.negated) return false;
     return true;
+}
+inline bool applies(const ground_check& c, const std::vector<bool>& state) {
+    return applies(c, [&](std::int32_t a) { return static_cast<bool>(state[a]); });
 }
 
 /// Calls the feasibility function of check type number `kind` of the domain.

@@ -1,63 +1,65 @@
 #pragma once
-// The search loop that every composition of policies runs. The strategy of
-// each check arrives as a table fixed at compile time by the planner
-// (planner.hpp). The solver carries the check propagator (interleaved.hpp):
-// it runs the Interleaved checks, and it hands every total assignment to this
-// loop, which post-checks and records it and blocks it with a clause inside the
-// same search (enumeration without restarts; the solver backjumps from the
-// blocking clause like from any conflict). Only Replan's restart and batch
-// modes leave the search, since starting afresh is what they mean.
+// The host of a composition of policies: engine<D, P...> builds the formula,
+// runs the SAT search and acts on what the policies' hooks say (policies.hpp).
+// What the composition needs is decided at compile time:
 //
-//   Pre          precompute, support clauses in every state      (pre.hpp)
-//   Interleaved  propagator, nogoods during search                (interleaved.hpp)
-//   Filter       post-check each candidate, block it if it fails
-//   Replan       post-check, forbid the failing inputs in every state, search
-//                again: restart / incremental / batch of k candidates
-#include <array>
+//   a policy with interleave()   the solver carries the check propagator
+//                                (interleaved.hpp); otherwise only a model hook
+//                                (model_hook.hpp): no variable observed, no propagation
+//   a policy with prepare()      Pre's precomputation (pre.hpp) before the first formula
+//   a policy with on_candidate() every total assignment is post-checked and judged
+//                                (the strongest verdict wins); otherwise no post-check
+//
+// Enumeration (ALL) blocks each plan with a clause over its actions inside the
+// running search (the engine is asked about every total assignment). Only a
+// restart verdict leaves the search for good, since starting afresh is what it means.
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <memory>
 #include <optional>
-#include <set>
+#include <tuple>
+#include <type_traits>
 #include <vector>
 
 #include "../encode/encoder.hpp"
+#include "../model/evaluate.hpp"
 #include "../model/ground.hpp"
 #include "../sat/solver.hpp"
 #include "check_cache.hpp"
+#include "composition.hpp"
+#include "context.hpp"
 #include "interleaved.hpp"
+#include "model_hook.hpp"
+#include "nogoods.hpp"
 #include "options.hpp"
-#include "policies.hpp"
 #include "pre.hpp"
 
 namespace hybrid::strategy {
 
-/// The strategy of each check kind as data: what a planner's composition
-/// describes (planner::strategies()), and what tools print.
-struct strategy_table {
-    std::vector<strategy_kind> kinds;
-    std::vector<char> lookahead;
-    replan_mode mode = replan_mode::restart;
-    bool has(strategy_kind k) const {
-        for (auto x : kinds)
-            if (x == k) return true;
-        return false;
-    }
-};
-
-/// The search loop, compiled once per domain; a planner hands it its
-/// composition as a table of constants (planner.hpp).
-template <class D> class engine {
+template <class D, class... P> class engine {
     using clock = std::chrono::steady_clock;
-    using propagator_type = check_propagator<D>;
-    using solver_type = sat::solver<propagator_type>;
+    using context = check_context<engine>;
+    using comp = composition<D, P...>;  // its rules are checked by the planner
+    friend context;
 
 public:
-    engine(const typename D::instance& in, const model::ground_problem& g, strategy_table strategies,
-           const solve_options& opt)
-        : in_(&in), g_(&g), strat_(std::move(strategies)), opt_(opt), start_(clock::now()), cache_(in, g, stats_) {
+    /// Whether some policy brings its check into the SAT search.
+    static constexpr bool interleaves = (strategy::interleaves<P, context> || ...);
+    /// Whether some policy prepares before the search.
+    static constexpr bool prepares = (strategy::prepares<P, context> || ...);
+    /// Whether total assignments are post-checked.
+    static constexpr bool vets_candidates = (strategy::vets<P, context> || ...);
+    using propagator_type = std::conditional_t<interleaves, check_propagator<D>, model_hook>;
+    using solver_type = sat::solver<propagator_type>;
+
+    engine(const typename D::instance& in, const model::ground_problem& g, const solve_options& opt)
+        : in_(&in), g_(&g), opt_(opt), start_(clock::now()), cache_(in, g, stats_),
+          checks_of_kind_(g.check_names.size()) {
+        for (std::int32_t c = 0; c < static_cast<std::int32_t>(g.checks.size()); ++c)
+            checks_of_kind_[g.checks[c].kind].push_back(c);
         for (std::size_t k = 0; k < g.check_names.size(); ++k)
-            stats_.checks.push_back({g.check_names[k], strategy_name(static_cast<int>(strat_.kinds[k])), 0, 0, 0, 0});
+            stats_.checks.push_back({g.check_names[k], std::string(comp::names[k]), 0, 0, 0, 0});
     }
 
     solve_result run(int makespan) {
@@ -71,32 +73,35 @@ public:
         return out;
     }
 
-    /// The formula at a makespan with Pre's constraints and the goal (for --dimacs).
+    /// The formula at a makespan with what the policies add before the search
+    /// (Pre's constraints) and the goal (for --dimacs).
     encode::clause_buffer formula(int n) {
         encode::clause_buffer buf;
         try {
-            prepare_pre();
+            prepare();
         } catch (const limit_reached&) {
             throw usage_error("the time limit ran out while Pre's checks were precomputed for the formula");
         }
         encode::encoder enc(*g_);
         for (int t = 0; t <= n; ++t) {
             enc.extend_to(buf, t);
-            add_state_constraints(buf, enc, t);
+            add_state_constraints(buf, enc, t, false);
         }
         enc.add_goal(buf, n);
         return buf;
     }
 
+    const solve_options& options() const { return opt_; }
+
 private:
     struct limit_reached {};
-    struct nogood {
-        std::int32_t check;
-        std::vector<int> values;
-        auto operator<=>(const nogood&) const = default;
+    /// Where the search goes after a total assignment.
+    enum class next_step {
+        resume,          ///< clauses were added inside the search: it goes on
+        block_and_solve, ///< pending_ must be blocked between solves (its clause needs new variables)
+        rebuild,         ///< a fresh solver with everything kept
+        done,            ///< the run is over
     };
-    /// What a total assignment led to, when the search stopped on it.
-    enum class outcome { none, done, block_between_solves, rebuild };
 
     double elapsed() const { return std::chrono::duration<double>(clock::now() - start_).count(); }
     void check_limits() const {
@@ -104,69 +109,143 @@ private:
         if (opt_.interrupt && opt_.interrupt->load(std::memory_order_relaxed)) throw limit_reached{};
     }
 
-    void prepare_pre() {
-        if (pre_ready_) return;
-        pre_ready_ = true;
-        auto t0 = clock::now();
-        pre_clauses_.resize(g_->checks.size());
-        for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
-            if (strat_.kinds[g_->checks[c].kind] != strategy_kind::pre) continue;
+    // --- the hooks, called on every policy that has them ----------------------------------------
+
+    template <class Q> context context_of() { return context(*this, static_cast<std::int32_t>(comp::template index<Q>())); }
+
+    void prepare() {
+        if constexpr (prepares) {
+            if (prepared_) return;
+            prepared_ = true;
+            auto t0 = clock::now();
+            std::apply([this](auto&... p) { (call_prepare(p), ...); }, policies_);
+            stats_.precompute_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+        }
+    }
+    template <class Q> void call_prepare(Q& p) {
+        if constexpr (strategy::prepares<Q, context>) {
+            context ctx = context_of<Q>();
+            p.prepare(ctx);
+        }
+    }
+    template <class Q> void call_interleave(Q& p) {
+        if constexpr (strategy::interleaves<Q, context>) {
+            context ctx = context_of<Q>();
+            p.interleave(ctx);
+        }
+    }
+    /// The strongest verdict of the policies on the current candidate.
+    verdict judge() {
+        verdict v = verdict::accept;
+        if constexpr (vets_candidates) {
+            why_.clear();
+            auto one = [&]<class Q>(Q& p) {
+                if constexpr (strategy::vets<Q, context>) {
+                    context ctx = context_of<Q>();
+                    v = std::max(v, p.on_candidate(ctx));
+                }
+            };
+            std::apply([&](auto&... p) { (one(p), ...); }, policies_);
+        }
+        return v;
+    }
+
+    // --- what the contexts forward (context.hpp) ------------------------------------------------
+
+    void forbid_failing_inputs(std::int32_t kind) {
+        for (std::int32_t c : checks_of_kind_[kind]) {
             check_limits();
             auto table = precompute_table<D>(*in_, *g_, cache_, c, opt_.pre_limit, [this] { check_limits(); });
-            pre_clauses_[c] = support_clauses(g_->checks[c], table);
+            auto clauses = support_clauses(g_->checks[c], table);
+            state_clauses_.insert(state_clauses_.end(), std::make_move_iterator(clauses.begin()),
+                                  std::make_move_iterator(clauses.end()));
         }
-        stats_.precompute_seconds += std::chrono::duration<double>(clock::now() - t0).count();
     }
 
-    /// Pre's clauses and Replan's nogoods on state t.
-    template <class Sink> void add_state_constraints(Sink& s, const encode::encoder& enc, int t) {
-        std::vector<sat::lit> c;
-        for (const auto& clauses : pre_clauses_)
-            for (const auto& pc : clauses) {
-                c.clear();
-                for (auto l : pc) c.push_back(enc.state_lit(t, l));
-                s.add_clause(c);
+    void watch(std::int32_t kind, bool lookahead) {
+        interleaved_[kind] = 1;
+        lookahead_[kind] = lookahead;
+    }
+
+    bool holds(sat::var v) const { return solver_->value(v) == sat::lbool::true_; }
+
+    /// Calls f(c, t, values) on every ground check of `kind` that applies in a
+    /// state of the candidate and fails there, until f returns false.
+    template <class F> void for_each_failure(std::int32_t kind, F&& f) {
+        for (int t = 0; t <= horizon_; ++t)
+            for (std::int32_t c : checks_of_kind_[kind]) {
+                auto atom = [&](std::int32_t a) { return holds(encoder_->state_var(t, a)); };
+                const auto& gc = g_->checks[c];
+                if (!model::applies(gc, atom)) continue;
+                model::read_inputs(gc, atom, values_);
+                if (cache_.feasible(c, values_)) continue;
+                if (opt_.on_refuted) why_.push_back({c, t, values_});
+                if (!f(c)) return;
             }
-        for (const auto& ng : nogoods_) s.add_clause(nogood_clause(enc, ng, t));
     }
+    bool candidate_holds(std::int32_t kind) {
+        bool ok = true;
+        for_each_failure(kind, [&](std::int32_t) { return ok = false; });
+        return ok;
+    }
+    std::size_t forbid_failures(std::int32_t kind) {
+        std::size_t n = 0;
+        for_each_failure(kind, [&](std::int32_t c) {
+            ++n;
+            stats_.checks[kind].nogoods += nogoods_.add({c, values_});
+            return true;
+        });
+        return n;
+    }
+    std::uint64_t refuted_since_restart() const { return refuted_since_restart_; }
 
-    std::vector<sat::lit> nogood_clause(const encode::encoder& enc, const nogood& ng, int t) const {
-        const auto& gc = g_->checks[ng.check];
+    // --- the formula ------------------------------------------------------------------------------
+
+    /// What holds in every state: the prepared clauses and the nogoods so far
+    /// (those already applied to this solver, when `only_applied`).
+    template <class Sink> void add_state_constraints(Sink& s, const encode::encoder& enc, int t, bool only_applied) {
         std::vector<sat::lit> c;
-        for (auto g : gc.guards) c.push_back(~enc.state_lit(t, g));
-        for (std::size_t i = 0; i < gc.inputs.size(); ++i)
-            if (gc.relevant(i, ng.values))
-                c.push_back(~enc.state_lit(t, detail::input_literal(gc.inputs[i], ng.values[i], true)));
-        return c;
+        for (const auto& pc : state_clauses_) {
+            c.clear();
+            for (auto l : pc) c.push_back(enc.state_lit(t, l));
+            s.add_clause(c);
+        }
+        const std::size_t n = only_applied ? nogoods_.applied() : nogoods_.all().size();
+        for (std::size_t k = 0; k < n; ++k) s.add_clause(nogood_store::clause(*g_, enc, nogoods_.all()[k], t));
     }
 
-    /// A fresh solver and encoding up to makespan n, with everything learnt so
-    /// far that must survive: Pre clauses, nogoods, blocks of feasible plans.
+    /// A fresh solver and encoding up to makespan n, with everything that must
+    /// survive: the prepared clauses, the nogoods, the blocks of the plans found
+    /// and of the candidates discarded at this makespan.
     void build(int n) {
         auto t0 = clock::now();
-        std::vector<char> interleaved, lookahead;
-        for (std::size_t k = 0; k < g_->check_names.size(); ++k) {
-            interleaved.push_back(strat_.kinds[k] == strategy_kind::interleaved);
-            lookahead.push_back(strat_.lookahead[k]);
+        auto on_model = [](void* self) { return static_cast<engine*>(self)->on_total_assignment(); };
+        if constexpr (interleaves) {
+            interleaved_.assign(g_->check_names.size(), 0);
+            lookahead_.assign(g_->check_names.size(), 0);
+            std::apply([this](auto&... p) { (call_interleave(p), ...); }, policies_);
+            propagator_ = std::make_unique<check_propagator<D>>(*g_, cache_, interleaved_, lookahead_);
+            propagator_->on_total_assignment(on_model, this);
+        } else {
+            propagator_ = std::make_unique<model_hook>(model_hook{on_model, this});
         }
-        propagator_ = std::make_unique<propagator_type>(*g_, cache_, std::move(interleaved), std::move(lookahead));
-        propagator_->on_total_assignment([this] { return consider_total_assignment(); });
-        solver_ = std::make_unique<solver_type>(*propagator_);
-        solver_->settings() = opt_.sat;
+        solver_ = std::make_unique<solver_type>(*propagator_, opt_.sat);
         encoder_ = std::make_unique<encode::encoder>(*g_);
+        nogoods_.mark_applied();
         states_ = 0;
         goal_added_ = false;
         grow(n);
         for (const auto& p : found_) block(p);
-        for (const auto& p : filtered_) block(p);
+        for (const auto& p : discarded_) block(p);
+        refuted_since_restart_ = 0;
         stats_.encode_seconds += std::chrono::duration<double>(clock::now() - t0).count();
     }
 
     void grow(int n) {
         for (int t = states_; t <= n; ++t) {
             encoder_->extend_to(*solver_, t);
-            add_state_constraints(*solver_, *encoder_, t);
-            propagator_->add_state(*solver_, *encoder_, t);
+            add_state_constraints(*solver_, *encoder_, t, true);
+            if constexpr (interleaves) propagator_->add_state(*solver_, *encoder_, t);
         }
         states_ = std::max(states_, n + 1);
         horizon_ = n;
@@ -178,6 +257,7 @@ private:
         }
     }
 
+    /// Blocks p between solves.
     void block(const plan& p) {
         auto c = encoder_->blocking_clause(*solver_, p);
         if (incremental_) c.push_back(~activation_);
@@ -193,6 +273,24 @@ private:
         return true;
     }
 
+    /// Excludes candidate p from the running search (or right after it, when
+    /// its clause needs new variables).
+    next_step exclude(plan p) {
+        if (block_in_search(p)) return next_step::resume;
+        pending_ = std::move(p);
+        return next_step::block_and_solve;
+    }
+
+    /// Adds the nogoods recorded since the last time to the running search, in every state.
+    next_step apply_new_nogoods() {
+        for (std::size_t k = nogoods_.applied(); k < nogoods_.all().size(); ++k)
+            for (int t = 0; t < states_; ++t)
+                solver_->add_clause_during_search(nogood_store::clause(*g_, *encoder_, nogoods_.all()[k], t),
+                                                  sat::clause_kind::permanent);
+        nogoods_.mark_applied();
+        return next_step::resume;
+    }
+
     sat::result solve_once() {
         check_limits();
         auto& cfg = solver_->settings();
@@ -202,147 +300,108 @@ private:
         std::vector<sat::lit> assumptions;
         if (incremental_) assumptions.push_back(activation_);
         auto before = solver_->stats();
-        outcome_ = outcome::none;
+        next_ = next_step::done;
         auto r = solver_->solve(assumptions);
         const auto& after = solver_->stats();
         stats_.decisions += after.decisions - before.decisions;
         stats_.conflicts += after.conflicts - before.conflicts;
         stats_.propagations += after.propagations - before.propagations;
+        report_progress();
         if (r == sat::result::unknown) throw limit_reached{};
         return r;
     }
 
-    bool holds(sat::var v) const { return solver_->value(v) == sat::lbool::true_; }
-
-    /// Post-checks (Filter, Replan) on the current assignment's history; returns
-    /// whether it is feasible and collects the failing Replan inputs.
-    bool post_check(std::vector<nogood>& failing, std::vector<refutation>& why) {
-        if (!strat_.has(strategy_kind::filter) && !strat_.has(strategy_kind::replan)) return true;
-        const bool any_replan = strat_.has(strategy_kind::replan);
-        bool feasible = true;
-        std::vector<int> values;
-        for (int t = 0; t <= horizon_; ++t) {
-            for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
-                const auto& gc = g_->checks[c];
-                auto kind = strat_.kinds[gc.kind];
-                if (kind != strategy_kind::filter && kind != strategy_kind::replan) continue;
-                bool applies = true;
-                for (auto g : gc.guards) applies = applies && (holds(encoder_->state_var(t, g.index)) != g.negated);
-                if (!applies) continue;
-                values.clear();
-                for (const auto& x : gc.inputs) {
-                    if (x.size == 0) {
-                        values.push_back(holds(encoder_->state_var(t, x.first)) ? 1 : 0);
-                    } else {
-                        int v = 0;
-                        while (v < x.size && !holds(encoder_->state_var(t, x.first + v))) ++v;
-                        values.push_back(v);
-                    }
-                }
-                if (cache_.feasible(c, values)) continue;
-                gc.canonicalize(values);
-                feasible = false;
-                if (opt_.on_refuted) why.push_back({c, t, values});
-                if (kind == strategy_kind::replan) failing.push_back({c, values});
-                if (!any_replan) return false;  // Filter needs one failure only
-            }
-        }
-        return feasible;
+    /// The solver's question on a total assignment (that passed the interleaved
+    /// checks): true stops the solve there (next_ says why), false goes on after
+    /// the clauses added here.
+    bool on_total_assignment() {
+        next_ = consider();
+        return next_ != next_step::resume;
     }
 
-    /// The propagator's question on a total assignment that passed the
-    /// interleaved checks: true stops the search there (outcome_ says why),
-    /// false goes on after the clause added here.
-    bool consider_total_assignment() {
+    /// Judges the total assignment of the solver (a candidate plan) and records it.
+    next_step consider() {
         if (opt_.timeout > 0 && elapsed() >= opt_.timeout) throw_later_ = true;
         plan p = encoder_->extract([&](sat::var v) { return holds(v); }, horizon_);
-        std::vector<nogood> failing;
-        std::vector<refutation> why;
-        if (post_check(failing, why)) {
+        const verdict v = judge();
+        if (v == verdict::accept) {
             ++stats_.plans;
             if (stats_.time_first < 0) stats_.time_first = elapsed();
             if (opt_.on_plan) opt_.on_plan(p);
+            report_progress();
             if (opt_.mode == mode::first || stats_.plans >= opt_.max_plans || throw_later_) {
                 if (opt_.keep_plans) plans_->push_back(std::move(p));
-                outcome_ = outcome::done;
-                return true;
+                return next_step::done;
             }
-            if (restarts_with_replan()) found_.push_back(p);
-            bool in_search = block_in_search(p);
-            pending_ = std::move(p);
-            if (opt_.keep_plans) plans_->push_back(pending_);
-            if (in_search) return false;
-            outcome_ = outcome::block_between_solves;
-            return true;
+            if (opt_.keep_plans) plans_->push_back(p);
+            if constexpr (vets_candidates) found_.push_back(p);  // a restart must keep it blocked
+            return exclude(std::move(p));
         }
         ++stats_.infeasible_all;
+        ++refuted_since_restart_;
         if (stats_.plans == 0) ++stats_.infeasible_first;
-        if (opt_.on_refuted) opt_.on_refuted(p, why);
-        std::size_t before = nogoods_.size();
-        for (auto& ng : failing)
-            if (known_.insert(ng).second) nogoods_.push_back(ng);
-        if (!failing.empty()) stats_.checks[g_->checks[failing.front().check].kind].nogoods += nogoods_.size() - before;
-        if (throw_later_) {
-            outcome_ = outcome::done;
-            return true;
+        if (opt_.on_refuted) opt_.on_refuted(p, why_);
+        report_progress();
+        if (throw_later_) return next_step::done;
+        switch (v) {
+        case verdict::discard:
+            discarded_.push_back(p);  // stays excluded across restarts
+            return exclude(std::move(p));
+        case verdict::forbid: return apply_new_nogoods();
+        default: return next_step::rebuild;
         }
-        if (failing.empty() && restarts_with_replan()) filtered_.push_back(p);  // stays discarded across restarts
-        if (failing.empty() || strat_.mode == replan_mode::incremental) {
-            // Filter: block the candidate; Replan incremental: forbid the inputs in every state.
-            if (failing.empty() ? block_in_search(p) : true) {
-                for (std::size_t k = before; k < nogoods_.size(); ++k)
-                    for (int t = 0; t < states_; ++t)
-                        solver_->add_clause_during_search(nogood_clause(*encoder_, nogoods_[k], t),
-                                                          sat::clause_kind::permanent);
-                return false;
-            }
-            pending_ = std::move(p);
-            outcome_ = outcome::block_between_solves;
-            return true;
-        }
-        pending_ = std::move(p);
-        outcome_ = outcome::rebuild;
-        return true;
     }
 
-    bool restarts_with_replan() const {
-        return strat_.has(strategy_kind::replan) && strat_.mode != replan_mode::incremental;
+    /// The initial state is fully known: a checked check that fails there rules
+    /// out every plan at every makespan, so there is nothing to search.
+    bool initial_state_fails(solve_result& out) {
+        for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
+            if (comp::names[g_->checks[c].kind] == "none") continue;
+            const auto& gc = g_->checks[c];
+            if (!model::applies(gc, g_->initial)) continue;
+            model::read_inputs(gc, g_->initial, values_);
+            if (cache_.feasible(c, values_)) continue;
+            out.initial_state_refutation = refutation{c, 0, values_};
+            return true;
+        }
+        return false;
     }
 
     void search(int makespan, solve_result& out) {
         plans_ = &out.plans;
         incremental_ = opt_.incremental_max >= 0;
-        prepare_pre();
-        int first_n = incremental_ ? 0 : makespan;
-        int last_n = incremental_ ? opt_.incremental_max : makespan;
+        if (initial_state_fails(out)) return;
+        prepare();
+        const int first_n = incremental_ ? 0 : makespan;
+        const int last_n = incremental_ ? opt_.incremental_max : makespan;
         build(first_n);
         for (int n = first_n; n <= last_n; ++n) {
-            if (n > first_n) grow(n);
+            if (n > first_n) {
+                found_.clear();  // plans of another makespan: their blocks would be wrong here
+                discarded_.clear();
+                grow(n);
+            }
             stats_.horizon = n;
-            int refuted_in_batch = 0;
-            while (true) {
-                if (solve_once() == sat::result::unsat) {
-                    if (refuted_in_batch == 0) break;
-                    // Unsat may come from the batch's temporary blocks: start again without them.
-                    refuted_in_batch = 0;
-                    ++stats_.restarts;
-                    build(n);
-                    continue;
-                }
+            while (solve_once() == sat::result::sat) {
                 if (throw_later_) throw limit_reached{};
-                if (outcome_ == outcome::done) return;
-                if (outcome_ == outcome::block_between_solves) {
+                if (next_ == next_step::done) return;
+                if (next_ == next_step::block_and_solve) {
                     block(pending_);
-                } else if (strat_.mode == replan_mode::batch && ++refuted_in_batch < opt_.batch) {
-                    block(pending_);  // collect more refutations before restarting
-                } else {
-                    refuted_in_batch = 0;
+                } else if (next_ == next_step::rebuild) {
                     ++stats_.restarts;
                     build(n);
                 }
             }
             if (stats_.plans > 0) return;  // the smallest makespan (incremental) is done
         }
+    }
+
+    void report_progress() {
+        if (!opt_.on_progress) return;
+        const double now = elapsed();
+        if (now < next_progress_) return;
+        next_progress_ = now + opt_.progress_interval;
+        opt_.on_progress(progress{stats_.plans, stats_.plans + stats_.infeasible_all, stats_.conflicts, now});
     }
 
     void finish(solve_result& out) {
@@ -353,32 +412,37 @@ private:
             stats_.variables = static_cast<std::uint64_t>(solver_->num_vars());
             stats_.clauses = solver_->num_clauses();
         }
-        if (propagator_)
-            for (std::size_t k = 0; k < stats_.checks.size(); ++k)
-                if (strat_.kinds[k] == strategy_kind::interleaved) stats_.checks[k].nogoods += propagator_->nogoods(k);
+        if constexpr (interleaves)
+            if (propagator_)
+                for (std::size_t k = 0; k < stats_.checks.size(); ++k) stats_.checks[k].nogoods += propagator_->nogoods(k);
         out.stats = std::move(stats_);
     }
 
     const typename D::instance* in_;
     const model::ground_problem* g_;
-    strategy_table strat_;
     solve_options opt_;
     clock::time_point start_;
     statistics stats_;
     check_cache<D> cache_;
-    bool pre_ready_ = false, incremental_ = false, goal_added_ = false, throw_later_ = false;
-    std::vector<std::vector<std::vector<model::literal>>> pre_clauses_;
+    [[no_unique_address]] std::tuple<P...> policies_;
+    std::vector<std::vector<std::int32_t>> checks_of_kind_;  // ground checks of each check kind
+    bool prepared_ = false, incremental_ = false, goal_added_ = false, throw_later_ = false;
+    std::vector<std::vector<model::literal>> state_clauses_;  // what prepare() forbids, over one state
+    std::vector<char> interleaved_, lookahead_;               // per check kind, from interleave()
     std::unique_ptr<propagator_type> propagator_;
     std::unique_ptr<solver_type> solver_;
     std::unique_ptr<encode::encoder> encoder_;
     int states_ = 0, horizon_ = 0;
     sat::lit activation_ = sat::no_lit;
     std::vector<plan>* plans_ = nullptr;
-    std::vector<plan> found_, filtered_;  // blocks a restart must keep: feasible plans, Filter's refutations
+    std::vector<plan> found_, discarded_;  // blocks a restart must keep: feasible plans, discarded candidates
     plan pending_;
-    outcome outcome_ = outcome::none;
-    std::vector<nogood> nogoods_;
-    std::set<nogood> known_;
+    next_step next_ = next_step::done;
+    nogood_store nogoods_;
+    std::uint64_t refuted_since_restart_ = 0;
+    std::vector<int> values_;
+    std::vector<refutation> why_;  // the failures of the current candidate (for on_refuted)
+    double next_progress_ = 0;
 };
 
 } // namespace hybrid::strategy

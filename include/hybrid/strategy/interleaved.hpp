@@ -7,10 +7,9 @@
 // nogood over exactly the literals of the inputs that matter, a conflict the search backjumps
 // from. With look-ahead, a slot with one input left rules out the failing
 // values of that input by propagation. Total assignments are vetted too, and
-// then handed to the planner (on_total_assignment), which enumerates plans
+// then handed to the engine (on_total_assignment), which enumerates plans
 // inside one search instead of restarting it after each one.
 #include <cstdint>
-#include <functional>
 #include <span>
 #include <vector>
 
@@ -86,13 +85,16 @@ public:
     template <class Solver> bool check_model(Solver& s) {
         for (std::int32_t id = 0; id < static_cast<std::int32_t>(slots_.size()); ++id)
             if (examine(s, id)) return false;
-        return on_total_ ? on_total_() : true;
+        return on_total_ ? on_total_(on_total_self_) : true;
     }
 
     /// Asked about every total assignment that passes the interleaved checks:
     /// true accepts it as the solve's model, false means a falsified clause was
-    /// added (the search goes on). Lets the planner enumerate inside one search.
-    void on_total_assignment(std::function<bool()> f) { on_total_ = std::move(f); }
+    /// added (the search goes on). Lets the engine enumerate inside one search.
+    void on_total_assignment(bool (*f)(void*), void* self) {
+        on_total_ = f;
+        on_total_self_ = self;
+    }
 
     /// Nogoods added for check kind k.
     std::uint64_t nogoods(std::size_t k) const { return k < nogoods_.size() ? nogoods_[k] : 0; }
@@ -217,7 +219,8 @@ private:
     std::vector<sat::lit> clause_;
     std::vector<int> vals_;
     std::vector<std::uint64_t> nogoods_ = std::vector<std::uint64_t>(interleaved_.size(), 0);
-    std::function<bool()> on_total_;
+    bool (*on_total_)(void*) = nullptr;  // a plain call, no std::function on every model
+    void* on_total_self_ = nullptr;
 };
 
 } // namespace hybrid::strategy

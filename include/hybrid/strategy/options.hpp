@@ -3,6 +3,7 @@
 #include <atomic>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <vector>
 
 #include "../model/plan.hpp"
@@ -23,6 +24,14 @@ struct refutation {
     std::vector<int> values;
 };
 
+/// What a long run has done so far (solve_options::on_progress).
+struct progress {
+    std::uint64_t plans = 0;       ///< feasible plans found
+    std::uint64_t candidates = 0;  ///< total assignments judged (plans and refuted candidates)
+    std::uint64_t conflicts = 0;   ///< conflicts of the SAT search
+    double elapsed = 0;            ///< seconds since the run started
+};
+
 struct solve_options {
     hybrid::mode mode = mode::first;
     std::uint64_t max_plans = 10000;          ///< the cap of ALL (the paper's 10 000)
@@ -38,11 +47,17 @@ struct solve_options {
     std::function<void(const plan&)> on_plan = {};         ///< called on each feasible plan
     /// Called on each infeasible candidate with the failures found (Filter stops at the first).
     std::function<void(const plan&, const std::vector<refutation>&)> on_refuted = {};
+    /// Called now and then during the run (at most every progress_interval seconds).
+    std::function<void(const progress&)> on_progress = {};
+    double progress_interval = 1.0;
 };
 
 struct solve_result {
     std::vector<plan> plans;
     statistics stats;
+    /// Set when the initial state already fails a check that is checked: no
+    /// plan exists at any makespan, and nothing was searched.
+    std::optional<refutation> initial_state_refutation;
 };
 
 } // namespace hybrid

@@ -7,44 +7,24 @@
 #include <vector>
 
 #include "../error.hpp"
-#include "policies.hpp"
+#include "catalogue.hpp"
+#include "composition.hpp"
 
 namespace hybrid {
 
-/// One check's strategy, as a run-time value.
-struct strategy_choice {
-    strategy_kind kind = strategy_kind::none;
-    bool lookahead = false;
-    replan_mode mode = replan_mode::restart;
-    bool operator==(const strategy_choice&) const = default;
-};
-
-inline constexpr std::string_view strategy_names[] = {"none", "pre", "int", "int-la", "filt", "repl", "repl-inc", "repl-batch"};
+/// The names strategy specs use, in catalogue order (strategy/catalogue.hpp).
+inline constexpr auto strategy_names = strategy::catalogue_names;
 
 inline strategy_choice parse_strategy_name(std::string_view s) {
-    if (s == "none") return {};
-    if (s == "pre") return {strategy_kind::pre};
-    if (s == "int") return {strategy_kind::interleaved};
-    if (s == "int-la") return {strategy_kind::interleaved, true};
-    if (s == "filt") return {strategy_kind::filter};
-    if (s == "repl") return {strategy_kind::replan};
-    if (s == "repl-inc") return {strategy_kind::replan, false, replan_mode::incremental};
-    if (s == "repl-batch") return {strategy_kind::replan, false, replan_mode::batch};
+    for (std::size_t i = 0; i < strategy::catalogue_size; ++i)
+        if (strategy::catalogue_names[i] == s) return strategy::catalogue_choices[i];
     std::string known;
-    for (auto n : strategy_names) known += (known.empty() ? "" : ", ") + std::string(n);
+    for (auto n : strategy::catalogue_names) known += (known.empty() ? "" : ", ") + std::string(n);
     throw input_error("unknown strategy '" + std::string(s) + "' (known: " + known + ")");
 }
 
 inline std::string strategy_label(const strategy_choice& c) {
-    switch (c.kind) {
-    case strategy_kind::none: return "none";
-    case strategy_kind::pre: return "pre";
-    case strategy_kind::interleaved: return c.lookahead ? "int-la" : "int";
-    case strategy_kind::filter: return "filt";
-    case strategy_kind::replan:
-        return c.mode == replan_mode::restart ? "repl" : c.mode == replan_mode::incremental ? "repl-inc" : "repl-batch";
-    }
-    return "none";
+    return std::string(strategy::catalogue_names[strategy::catalogue_index(c)]);
 }
 
 /// The choice per check (in the order of `check_names`) that `spec` assigns;
@@ -81,15 +61,8 @@ inline std::vector<strategy_choice> parse_strategy_spec(std::string_view spec, c
         }
         pos = end + 1;
     }
-    bool replan_seen = false;
-    replan_mode mode{};
-    for (const auto& c : out)
-        if (c.kind == strategy_kind::replan) {
-            if (replan_seen && c.mode != mode)
-                throw input_error("all Replan checks must use the same mode (repl, repl-inc or repl-batch)");
-            replan_seen = true;
-            mode = c.mode;
-        }
+    if (!strategy::replan_modes_agree(out.data(), out.data() + out.size()))
+        throw input_error("all Replan checks must use the same mode (repl, repl-inc or repl-batch)");
     return out;
 }
 

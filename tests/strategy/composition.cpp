@@ -1,0 +1,104 @@
+// strategy/composition.hpp and strategy/engine.hpp: what each composition
+// compiles to (checked statically, on the engine's types), and a policy
+// written outside the library (examples/policies/) run like the built-in ones.
+#include <catch2/catch.hpp>
+
+#include "policies/filter_then_replan.hpp"
+#include "support/planning.hpp"
+#include "support/toy_domain.hpp"
+
+using namespace hybrid;
+
+namespace {
+template <class... P> using engine_of = typename planner<toy::domain, P...>::engine_type;
+template <class... P> using solver_of = typename engine_of<P...>::solver_type;
+/// No check inside the search: the solver's only callback is the model hook.
+using plain_solver = sat::solver<strategy::model_hook>;
+using checking_solver = sat::solver<strategy::check_propagator<toy::domain>>;
+} // namespace
+
+// The model hook observes nothing and never propagates: plain CDCL, asked about models only.
+static_assert(!sat::detail::notifies_assignment<strategy::model_hook, plain_solver> &&
+              !sat::detail::propagates<strategy::model_hook, plain_solver> &&
+              sat::detail::checks_model<strategy::model_hook, plain_solver>);
+// No policy: plain CDCL, nothing before or after it.
+static_assert(std::is_same_v<solver_of<>, plain_solver>);
+static_assert(!engine_of<>::prepares && !engine_of<>::vets_candidates && !engine_of<>::interleaves);
+static_assert(std::is_same_v<solver_of<Unchecked<toy::power>>, plain_solver>);
+static_assert(!engine_of<Unchecked<toy::power>>::vets_candidates);
+// Pre only: its clauses, then plain CDCL without a post-check.
+static_assert(std::is_same_v<solver_of<Pre<toy::power>, Pre<toy::glare>>, plain_solver>);
+static_assert(engine_of<Pre<toy::power>>::prepares && !engine_of<Pre<toy::power>>::vets_candidates);
+// Interleaved: the one composition with the check propagator.
+static_assert(std::is_same_v<solver_of<Interleaved<toy::power>>, checking_solver>);
+static_assert(std::is_same_v<solver_of<Pre<toy::power>, Interleaved<toy::glare, lookahead::on>>, checking_solver>);
+static_assert(!engine_of<Interleaved<toy::power>>::vets_candidates && !engine_of<Interleaved<toy::power>>::prepares);
+// Filter and Replan: a post-check, and no propagator.
+static_assert(std::is_same_v<solver_of<Filter<toy::power>>, plain_solver> && engine_of<Filter<toy::power>>::vets_candidates);
+static_assert(std::is_same_v<solver_of<Replan<toy::glare, replan_mode::incremental>>, plain_solver>);
+static_assert(engine_of<Replan<toy::glare>, Filter<toy::power>>::vets_candidates);
+static_assert(engine_of<Interleaved<toy::power>, Filter<toy::glare>>::vets_candidates &&
+              engine_of<Interleaved<toy::power>, Filter<toy::glare>>::interleaves);
+// A user's policy is detected by its hooks like the built-in ones.
+static_assert(engine_of<policies::FilterThenReplan<toy::power, 2>>::vets_candidates &&
+              !engine_of<policies::FilterThenReplan<toy::power, 2>>::interleaves);
+// The search template is the SAT one unless another is given.
+static_assert(std::is_same_v<planner<toy::domain, Pre<toy::power>>::search_type, search::sat>);
+static_assert(std::is_same_v<planner<toy::domain, search::sat, Pre<toy::power>>::engine_type, engine_of<Pre<toy::power>>>);
+
+TEST_CASE("the planner's strategy table describes its composition") {
+    auto t = planner<toy::domain, Interleaved<toy::glare, lookahead::on>, policies::FilterThenReplan<toy::power>>::strategies();
+    REQUIRE(t.kinds.size() == 2);
+    CHECK(t.kinds[1] == strategy_kind::interleaved);
+    CHECK(t.lookahead[1]);
+    CHECK(t.names == std::vector<std::string>{"filt-repl", "int-la"});
+}
+
+TEST_CASE("a policy written outside the library: Filter, then Replan after k refutations") {
+    toy::instance in{.cells = 3, .horizon = 6, .max_on = 3, .forbidden = 1};
+    const solve_options all{.mode = mode::all};
+    const auto reference = test_support::run_spec<toy::domain>(in, "all=int", all);
+    REQUIRE(reference.stats.plans > 0);
+
+    using patient = planner<toy::domain, policies::FilterThenReplan<toy::power, 3>, policies::FilterThenReplan<toy::glare, 3>>;
+    patient p(in);
+    auto r = p.solve(all);
+    std::set<std::string> plans;
+    for (const auto& x : r.plans) {
+        CHECK_FALSE(p.validate(x));
+        plans.insert(canonical(p.problem(), x));
+    }
+    CHECK(plans == reference.plan_set());
+    CHECK(plans.size() == r.plans.size());
+    // Each policy discards its first three refuted candidates, then restarts on every refutation.
+    const auto filt = test_support::run_spec<toy::domain>(in, "all=filt", all);
+    REQUIRE(filt.stats.infeasible_all > 6);
+    CHECK(r.stats.infeasible_all > 0);
+    CHECK(r.stats.restarts > 0);
+    CHECK(r.stats.restarts <= r.stats.infeasible_all - 3);
+    CHECK(r.stats.checks[0].strategy == "filt-repl");
+
+    // Patience larger than every refutation: exactly Filter's run.
+    auto f = planner<toy::domain, policies::FilterThenReplan<toy::power, 1000000>,
+                     policies::FilterThenReplan<toy::glare, 1000000>>(in).solve(all);
+    CHECK(f.stats.infeasible_all == filt.stats.infeasible_all);
+    CHECK(f.stats.restarts == 0);
+}
+
+TEST_CASE("a failing initial state is reported and nothing is searched") {
+    toy::instance in{.cells = 3, .start = 1, .horizon = 5, .max_on = 2, .forbidden = 1};
+    // glare applies only while lamp 0 is on: no lamp is on in S0, so S0 passes.
+    CHECK_FALSE(planner<toy::domain, Pre<toy::glare>>(in).solve().initial_state_refutation);
+    in.max_on = -1;  // power fails on S0, every lamp off
+    for (const auto& spec : {"power=pre", "power=int", "power=filt", "power=repl"}) {
+        CAPTURE(spec);
+        const auto r = with_planner<toy::domain>(parse_strategy_spec(spec, check_names<toy::domain>()),
+                                                 [&]<class P>(P*) { return P(in).solve({.mode = mode::all}); });
+        REQUIRE(r.initial_state_refutation);
+        CHECK(r.initial_state_refutation->state == 0);
+        CHECK(r.stats.plans == 0);
+        CHECK(r.stats.solves == 0);
+    }
+    // Unchecked, the same initial state is no obstacle.
+    CHECK(planner<toy::domain>(in).solve().stats.plans == 1);
+}
