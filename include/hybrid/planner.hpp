@@ -23,7 +23,6 @@
 #include "search/sat.hpp"
 #include "strategy/composition.hpp"
 #include "strategy/options.hpp"
-#include "strategy/table.hpp"
 
 namespace hybrid {
 
@@ -64,17 +63,7 @@ public:
     explicit planner(const instance_type& in) : in_(in), ground_(model::lower<D>(in)) {}
 
     /// The strategy each check of the domain gets in this planner.
-    static strategy::strategy_table strategies() {
-        strategy::strategy_table t;
-        for (std::size_t k = 0; k < composition::num_checks; ++k) {
-            const auto& c = composition::choices[k];
-            t.kinds.push_back(c.kind);
-            t.lookahead.push_back(c.lookahead);
-            if (c.kind == strategy_kind::replan) t.mode = c.mode;
-            t.names.emplace_back(composition::names[k]);
-        }
-        return t;
-    }
+    static strategy::strategy_table strategies() { return composition::table(); }
 
     solve_result solve(const solve_options& opt = {}) const {
         if constexpr (composition::valid) {  // otherwise the composition's own message is the one error

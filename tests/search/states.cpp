@@ -14,7 +14,8 @@
 #include <hybrid/planner.hpp>
 #include <hybrid/search/states/engine.hpp>
 #include <hybrid/search/states/solve.hpp>
-#include <hybrid/strategy/engine.hpp>
+#include <hybrid/dispatch.hpp>
+#include <hybrid/search/state_space.hpp>
 #include <hybrid/strategy/spec.hpp>
 
 #include "legged/domain.hpp"
@@ -64,12 +65,29 @@ outcome solve(const typename D::instance& in, const model::ground_problem& g, co
     return out;
 }
 
+/// The SAT search's planner for the spec (run-time dispatch), at makespan n.
+template <class D>
+outcome solve_sat(const typename D::instance& in, const model::ground_problem& g, const std::string& spec,
+                  const solve_options& opt, int n) {
+    solve_options o = opt;
+    o.makespan = n;
+    return with_planner<D>(parse_strategy_spec(spec, names<D>()), [&]<class P>(P*) {
+        auto r = P(in).solve(o);
+        outcome out{{}, {}, r.stats};
+        for (const auto& p : r.plans) {
+            out.plans.push_back(canonical(g, p));
+            if (auto why = model::validate<D>(in, g, p, spec != "all=none")) out.invalid.push_back(out.plans.back() + ": " + *why);
+        }
+        return out;
+    });
+}
+
 /// Both searches on one instance: the same plans (all of them when neither is capped).
 template <class D>
 void agree(const typename D::instance& in, const std::string& spec, mode m, int n, std::uint64_t cap = 10000) {
     const auto g = model::lower<D>(in);
     solve_options opt{.mode = m, .max_plans = cap};
-    auto sat = solve<D, strategy::engine<D>>(in, g, spec, opt, n);
+    auto sat = solve_sat<D>(in, g, spec, opt, n);
     auto st = solve<D, search::states::state_engine<D>>(in, g, spec, opt, n);
     CAPTURE(spec, n, m == mode::all ? "all" : "first");
     CHECK(st.invalid.empty());
@@ -173,7 +191,7 @@ TEST_CASE("search/states: random toy instances give BFS's counts, with and witho
         }
         // The smallest makespan, by layers, as the SAT search finds it.
         solve_options inc{.mode = mode::all, .incremental_max = n};
-        auto a = solve<toy::domain, strategy::engine<toy::domain>>(in, g, "all=int", inc, n);
+        auto a = solve_sat<toy::domain>(in, g, "all=int", inc, n);
         auto b = solve<toy::domain, search::states::state_engine<toy::domain>>(in, g, "all=int", inc, n);
         CHECK(a.set() == b.set());
         CHECK(a.stats.horizon == b.stats.horizon);
@@ -228,4 +246,18 @@ TEST_CASE("search/states: a planner's composition solved by the state-space sear
     CHECK(r.stats.plans == 30);
     CHECK(r.stats.checks.at(0).strategy == std::string("pre"));
     for (const auto& plan : r.plans) CHECK_FALSE(p.validate(plan));
+}
+
+TEST_CASE("search/states: a planner with the state-space search template") {
+    const auto in = legged::load_instance(test_support::instance_file("legged/ll-01.json"));
+    using sat_planner = planner<legged::domain, Pre<legged::leg_reach>, Interleaved<legged::balance>>;
+    using states_planner = planner<legged::domain, search::state_space, Pre<legged::leg_reach>, Interleaved<legged::balance>>;
+    static_assert(std::is_same_v<states_planner::search_type, search::state_space>);
+    const auto a = sat_planner(in).solve({.mode = mode::all});
+    const states_planner p(in);
+    const auto b = p.solve({.mode = mode::all});
+    REQUIRE(a.plans.size() == b.plans.size());
+    for (std::size_t i = 0; i < a.plans.size(); ++i) CHECK_FALSE(p.validate(b.plans[i]));
+    CHECK(b.stats.checks[1].strategy == "int");
+    CHECK(b.stats.states > 0);
 }

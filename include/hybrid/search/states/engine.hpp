@@ -25,7 +25,8 @@
 #include "../../model/reachability.hpp"
 #include "../../model/state_variables.hpp"
 #include "../../strategy/check_cache.hpp"
-#include "../../strategy/engine.hpp"
+#include "../../strategy/spec.hpp"
+#include "../../strategy/table.hpp"
 #include "../../strategy/options.hpp"
 #include "bounds.hpp"
 #include "dfs.hpp"
@@ -47,7 +48,7 @@ public:
         : in_(&in), g_(&g), strat_(std::move(strategies)), opt_(opt), limits_(limits), start_(clock::now()),
           cache_(in, g, stats_), vars_(g), layout_(vars_), gen_(g, vars_), checks_(in, g, vars_, strat_, cache_) {
         for (std::size_t k = 0; k < g.check_names.size(); ++k)
-            stats_.checks.push_back({g.check_names[k], strategy_name(static_cast<int>(strat_.kinds[k])), 0, 0, 0, 0});
+            stats_.checks.push_back({g.check_names[k], label(k), 0, 0, 0, 0});
         init_ = vars_.values(g.initial);
     }
 
@@ -70,6 +71,12 @@ public:
     }
 
 private:
+    /// The statistics' name of check kind k's strategy.
+    std::string label(std::size_t k) const {
+        if (k < strat_.names.size()) return strat_.names[k];
+        return strategy_label({strat_.kinds[k], k < strat_.lookahead.size() && strat_.lookahead[k] != 0, strat_.mode});
+    }
+
     struct limit_reached {};
 
     double elapsed() const { return std::chrono::duration<double>(clock::now() - start_).count(); }

@@ -12,8 +12,8 @@
 #include "../../model/ground.hpp"
 #include "../../model/state_variables.hpp"
 #include "../../strategy/check_cache.hpp"
-#include "../../strategy/engine.hpp"
 #include "../../strategy/pre.hpp"
+#include "../../strategy/table.hpp"
 
 namespace hybrid::search::states {
 
