@@ -9,16 +9,19 @@
 //
 // With k checks that is 8^k planner types; a user who wants one combination
 // writes its planner type directly (planner.hpp) and instantiates one.
+#include <array>
 #include <memory>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
 
+#include "detail/gcc_false_positives.hpp"
 #include "planner.hpp"
 #include "strategy/catalogue.hpp"
 #include "strategy/spec.hpp"
 
+HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid {
 
 namespace detail {
@@ -40,7 +43,7 @@ template <class D, class... P> struct composable<planner_of<D, list<P...>>> {
 /// Walks the checks, choosing a catalogue policy for each from the run-time choices.
 template <class D, class Remaining, class Chosen> struct dispatcher;
 template <class D, class... Chosen> struct dispatcher<D, list<>, list<Chosen...>> {
-    template <class F> static auto run(const std::vector<strategy_choice>&, std::size_t, F& f) {
+    template <class Choices, class F> static auto run(const Choices&, std::size_t, F& f) {
         using P = planner<D, Chosen...>;
         if constexpr (composable<planner_of<D, list<Chosen...>>>::value) {
             return f(static_cast<P*>(nullptr));
@@ -52,12 +55,12 @@ template <class D, class... Chosen> struct dispatcher<D, list<>, list<Chosen...>
     }
 };
 template <class D, class C, class... Rest, class Chosen> struct dispatcher<D, list<C, Rest...>, Chosen> {
-    template <class F> static auto run(const std::vector<strategy_choice>& choices, std::size_t k, F& f) {
+    template <class Choices, class F> static auto run(const Choices& choices, std::size_t k, F& f) {
         return pick(choices, k, f, std::make_index_sequence<strategy::catalogue_size>{});
     }
     template <std::size_t I> using next = dispatcher<D, list<Rest...>, typename append<Chosen, at_t<strategy::catalogue<C>, I>>::type>;
-    template <class F, std::size_t... I>
-    static auto pick(const std::vector<strategy_choice>& choices, std::size_t k, F& f, std::index_sequence<I...>) {
+    template <class Choices, class F, std::size_t... I>
+    static auto pick(const Choices& choices, std::size_t k, F& f, std::index_sequence<I...>) {
         using result = decltype(next<0>::run(choices, k + 1, f));
         const std::size_t want = strategy::catalogue_index(choices[k]);
         if constexpr (std::is_void_v<result>) {
@@ -126,3 +129,4 @@ template <class D> std::vector<std::string> check_names() {
 }
 
 } // namespace hybrid
+HYBRID_GCC_FALSE_POSITIVES_ON

@@ -80,7 +80,7 @@ public:
         try {
             prepare();
         } catch (const limit_reached&) {
-            throw usage_error("the time limit ran out while Pre's checks were precomputed for the formula");
+            throw time_limit_error("the time limit ran out while Pre's checks were precomputed for the formula");
         }
         encode::encoder enc(*g_);
         for (int t = 0; t <= n; ++t) {
