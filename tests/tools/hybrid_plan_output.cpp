@@ -144,3 +144,26 @@ TEST_CASE("hybrid-plan --explain without a plan says why", "[tools][hybrid-plan]
     CHECK_THAT(r.err, Catch::Contains("the problem without checks has no plan at makespan 1\n"));
     CHECK_THAT(r.err, !Catch::Contains("the initial state fails"));
 }
+
+TEST_CASE("hybrid-plan --search states: the plans of the SAT search, from the state-space search", "[tools][hybrid-plan]") {
+    const std::string tl01 = reference_file("tiny/tl-01.json");
+    for (const char* spec : {"all=int", "leg=pre,bal=int", "all=filt", "all=none"}) {
+        INFO(spec);
+        const std::string args = "--instance " + tl01 + " --strategy " + spec + " --mode all --print-plans";
+        const json sat = run_json(args);
+        const json states = run_json(args + " --search states");
+        CHECK(plan_set(states) == plan_set(sat));
+        CHECK(states.at("plans") == sat.at("plans"));
+    }
+    const run_result bad = run("--instance " + tl01 + " --strategy all=int --search bfs");
+    CHECK(bad.exit_code == 1);
+    CHECK_THAT(bad.err, Catch::Contains("--search expects sat or states, not 'bfs'"));
+}
+
+TEST_CASE("hybrid-plan --progress reports on stderr, stdout stays one JSON object", "[tools][hybrid-plan]") {
+    const run_result r = run("--instance " + reference_file("tiny/tl-01.json") + " --strategy all=int --mode all --progress");
+    INFO("stderr: " << r.err);
+    CHECK(r.exit_code == 0);
+    CHECK(json::accept(r.out));
+    CHECK_THAT(r.err, Catch::StartsWith("progress: ") && Catch::Contains(" plans, ") && Catch::Contains(" conflicts, "));
+}

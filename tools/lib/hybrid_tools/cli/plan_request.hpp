@@ -3,6 +3,7 @@
 // user's domain): what to plan and how, parsed into a plan_request. The
 // options and their messages are the same for every domain.
 #include <cstdint>
+#include <iostream>
 #include <optional>
 #include <string>
 
@@ -26,6 +27,8 @@ struct plan_request {
     std::optional<std::string> render_path;   ///< --render FILE.html|FILE.svg: draw the first plan found
     bool explain = false;                     ///< --explain: the first plan's history on stderr
     unsigned portfolio = 1;                   ///< --portfolio N: N SAT configurations race (hybrid/portfolio.hpp)
+    bool state_space = false;                 ///< --search states: the state-space search template
+    bool progress = false;                    ///< --progress: plans, candidates, conflicts on stderr now and then
 };
 
 /// What --help says of the tool: its name, what it plans, the domain's checks.
@@ -84,12 +87,27 @@ inline plan_request parse_plan_command_line(int argc, const char* const* argv, c
         cl.value("--render", render, "FILE",
                  "draw the first plan found: FILE.html, a page stepping through it; FILE.svg, one file per state "
                  "(FILE-000.svg, FILE-001.svg, ...)");
+    std::string search;
+    cl.value("--search", search, "sat|states",
+             "the search template: sat (CDCL over the encoding, the default) or states (state-space search over "
+             "packed states, docs/search.md)");
+    cl.flag("--progress", r.progress, "report plans, candidates, conflicts and elapsed seconds on stderr every second");
     cl.flag("--explain", r.explain,
             "print the first plan's history on stderr: each state's atoms, each check's inputs and verdict, each "
             "step's actions; without a plan, why: checks failing on S0, a plan without checks or not");
     cl.footer(plan_footer(help));
     cl.parse(argc, argv);
 
+    if (!search.empty()) {
+        if (search != "sat" && search != "states")
+            throw command_line_error("--search expects sat or states, not '" + search + "'");
+        r.state_space = search == "states";
+    }
+    if (r.progress)
+        r.options.on_progress = [](const hybrid::progress& p) {
+            std::cerr << "progress: " << p.plans << " plans, " << p.candidates << " candidates, " << p.conflicts
+                      << " conflicts, " << p.elapsed << " s\n";
+        };
     if (!mode.empty()) {
         if (mode != "first" && mode != "all") throw command_line_error("--mode expects first or all, not '" + mode + "'");
         r.options.mode = mode == "first" ? hybrid::mode::first : hybrid::mode::all;

@@ -16,6 +16,7 @@
 #include <hybrid/model/explain.hpp>
 #include <hybrid/plan.hpp>
 #include <hybrid/portfolio.hpp>
+#include <hybrid/search/states/engine.hpp>
 
 #include "../peak_rss.hpp"
 #include "json_output.hpp"
@@ -91,7 +92,15 @@ template <class D> int run_plan(const typename D::instance& in, const plan_reque
         if (r.dimacs_path) write_dimacs_file(planner, *r.dimacs_path, r.options);
         std::size_t winner = 0;
         solve_result result;
-        if (r.portfolio > 1) {
+        if (r.state_space) {
+            if (r.portfolio > 1) throw command_line_error("--portfolio races SAT configurations; it does not apply to --search states");
+            int n = r.options.makespan;
+            if constexpr (requires { in.horizon; })
+                if (n < 0) n = static_cast<int>(in.horizon);
+            if (n < 0) throw command_line_error("--search states: the instance has no horizon");
+            search::states::state_engine<D> states(in, planner.problem(), P::strategies(), r.options);
+            result = states.run(n);
+        } else if (r.portfolio > 1) {
             auto raced = solve_portfolio([&](const solve_options& o) { return planner.solve(o); }, r.options,
                                          portfolio_configs(r.portfolio, r.options.sat));
             result = std::move(raced.result), winner = raced.winner;
