@@ -30,20 +30,20 @@ namespace detail {
 template <class First, class... Rest> struct split_search {
     using search = hybrid::search::sat;
     template <class D> using composition = strategy::composition<D, First, Rest...>;
-    template <class D> using engine = search::template engine<D, First, Rest...>;
+    template <class D> using engine = typename search::template engine<D, First, Rest...>;
 };
 template <class First, class... Rest>
     requires search::search_template<First>
 struct split_search<First, Rest...> {
     using search = First;
     template <class D> using composition = strategy::composition<D, Rest...>;
-    template <class D> using engine = search::template engine<D, Rest...>;
+    template <class D> using engine = typename search::template engine<D, Rest...>;
 };
 template <class... A> struct search_of : split_search<A...> {};
 template <> struct search_of<> {
     using search = hybrid::search::sat;
     template <class D> using composition = strategy::composition<D>;
-    template <class D> using engine = search::template engine<D>;
+    template <class D> using engine = typename search::template engine<D>;
 };
 } // namespace detail
 
