@@ -1,16 +1,33 @@
 #pragma once
 // What a policy's hooks may do (policies.hpp): a context bound to the policy's
-// check, handed to each hook by the engine. It forwards to the engine, which
-// owns the formula, the check cache and the candidate under judgement.
+// check, handed to each hook by the engine. It forwards to the engine's
+// services, which own the formula, the check cache and the candidate under
+// judgement. One context type for every engine, so that a policy's hooks are
+// compiled once per policy, not once per composition.
+#include <cstddef>
 #include <cstdint>
 
 #include "options.hpp"
 
 namespace hybrid::strategy {
 
-template <class Engine> class check_context {
+/// What an engine offers the hooks (strategy/engine_core.hpp implements it).
+class engine_services {
 public:
-    check_context(Engine& e, std::int32_t kind) : e_(&e), kind_(kind) {}
+    virtual const solve_options& options() const = 0;
+    virtual void forbid_failing_inputs(std::int32_t kind) = 0;
+    virtual void watch(std::int32_t kind, bool lookahead) = 0;
+    virtual bool candidate_holds(std::int32_t kind) = 0;
+    virtual std::size_t forbid_failures(std::int32_t kind) = 0;
+    virtual std::uint64_t refuted_since_restart() const = 0;
+
+protected:
+    ~engine_services() = default;
+};
+
+class check_context {
+public:
+    check_context(engine_services& e, std::int32_t kind) : e_(&e), kind_(kind) {}
 
     /// The check's index in Domain::checks.
     std::int32_t check_kind() const { return kind_; }
@@ -37,7 +54,7 @@ public:
     std::uint64_t refuted_since_restart() const { return e_->refuted_since_restart(); }
 
 private:
-    Engine* e_;
+    engine_services* e_;
     std::int32_t kind_;
 };
 

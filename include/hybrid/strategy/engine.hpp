@@ -1,7 +1,8 @@
 #pragma once
-// The host of a composition of policies: engine<D, P...> builds the formula,
-// runs the SAT search and acts on what the policies' hooks say (policies.hpp).
-// What the composition needs is decided at compile time:
+// The host of a composition of policies: engine<D, P...> holds the policies and
+// hands their hooks (policies.hpp) to the core that builds the formula and runs
+// the SAT search (engine_core.hpp). What the composition needs is decided at
+// compile time:
 //
 //   a policy with interleave()   the solver carries the check propagator
 //                                (interleaved.hpp); otherwise only a model hook
@@ -10,439 +11,92 @@
 //   a policy with on_candidate() every total assignment is post-checked and judged
 //                                (the strongest verdict wins); otherwise no post-check
 //
-// Enumeration (ALL) blocks each plan with a clause over its actions inside the
-// running search (the engine is asked about every total assignment). Only a
-// restart verdict leaves the search for good, since starting afresh is what it means.
+// Only the hook calls are compiled per composition; the core is shared by
+// every composition with the same needs.
 #include <algorithm>
-#include <chrono>
 #include <cstdint>
-#include <memory>
-#include <optional>
 #include <tuple>
-#include <type_traits>
-#include <vector>
 
-#include "../encode/encoder.hpp"
-#include "../model/evaluate.hpp"
-#include "../model/ground.hpp"
-#include "../sat/solver.hpp"
-#include "check_cache.hpp"
 #include "composition.hpp"
 #include "context.hpp"
-#include "interleaved.hpp"
-#include "model_hook.hpp"
-#include "nogoods.hpp"
-#include "options.hpp"
-#include "pre.hpp"
+#include "engine_core.hpp"
 
 namespace hybrid::strategy {
 
 template <class D, class... P> class engine {
-    using clock = std::chrono::steady_clock;
-    using context = check_context<engine>;
     using comp = composition<D, P...>;  // its rules are checked by the planner
-    friend context;
+    using policies = std::tuple<P...>;
 
 public:
     /// Whether some policy brings its check into the SAT search.
-    static constexpr bool interleaves = (strategy::interleaves<P, context> || ...);
+    static constexpr bool interleaves = (strategy::interleaves<P, check_context> || ...);
     /// Whether some policy prepares before the search.
-    static constexpr bool prepares = (strategy::prepares<P, context> || ...);
+    static constexpr bool prepares = (strategy::prepares<P, check_context> || ...);
     /// Whether total assignments are post-checked.
-    static constexpr bool vets_candidates = (strategy::vets<P, context> || ...);
-    using propagator_type = std::conditional_t<interleaves, check_propagator<D>, model_hook>;
-    using solver_type = sat::solver<propagator_type>;
+    static constexpr bool vets_candidates = (strategy::vets<P, check_context> || ...);
+    using core_type = engine_core<D, interleaves, vets_candidates>;
+    using propagator_type = typename core_type::propagator_type;
+    using solver_type = typename core_type::solver_type;
 
     engine(const typename D::instance& in, const model::ground_problem& g, const solve_options& opt)
-        : in_(&in), g_(&g), opt_(opt), start_(clock::now()), cache_(in, g, stats_),
-          checks_of_kind_(g.check_names.size()) {
-        for (std::int32_t c = 0; c < static_cast<std::int32_t>(g.checks.size()); ++c)
-            checks_of_kind_[g.checks[c].kind].push_back(c);
-        for (std::size_t k = 0; k < g.check_names.size(); ++k)
-            stats_.checks.push_back({g.check_names[k], std::string(comp::names[k]), 0, 0, 0, 0});
-    }
+        : core_(in, g, opt, hooks()) {}
+    engine(const engine&) = delete;
+    engine& operator=(const engine&) = delete;
 
-    solve_result run(int makespan) {
-        solve_result out;
-        try {
-            search(makespan, out);
-        } catch (const limit_reached&) {
-            stats_.timed_out = true;
-        }
-        finish(out);
-        return out;
-    }
-
+    solve_result run(int makespan) { return core_.run(makespan); }
     /// The formula at a makespan with what the policies add before the search
     /// (Pre's constraints) and the goal (for --dimacs).
-    encode::clause_buffer formula(int n) {
-        encode::clause_buffer buf;
-        try {
-            prepare();
-        } catch (const limit_reached&) {
-            throw time_limit_error("the time limit ran out while Pre's checks were precomputed for the formula");
-        }
-        encode::encoder enc(*g_);
-        for (int t = 0; t <= n; ++t) {
-            enc.extend_to(buf, t);
-            add_state_constraints(buf, enc, t, false);
-        }
-        enc.add_goal(buf, n);
-        return buf;
-    }
-
-    const solve_options& options() const { return opt_; }
+    encode::clause_buffer formula(int n) { return core_.formula(n); }
+    const solve_options& options() const { return core_.options(); }
 
 private:
-    struct limit_reached {};
-    /// Where the search goes after a total assignment.
-    enum class next_step {
-        resume,          ///< clauses were added inside the search: it goes on
-        block_and_solve, ///< pending_ must be blocked between solves (its clause needs new variables)
-        rebuild,         ///< a fresh solver with everything kept
-        done,            ///< the run is over
-    };
-
-    double elapsed() const { return std::chrono::duration<double>(clock::now() - start_).count(); }
-    void check_limits() const {
-        if (opt_.timeout > 0 && elapsed() >= opt_.timeout) throw limit_reached{};
-        if (opt_.interrupt && opt_.interrupt->load(std::memory_order_relaxed)) throw limit_reached{};
+    template <class Q> static check_context context_of(engine_services& s) {
+        return check_context(s, static_cast<std::int32_t>(comp::template index<Q>()));
     }
 
-    // --- the hooks, called on every policy that has them ----------------------------------------
-
-    template <class Q> context context_of() { return context(*this, static_cast<std::int32_t>(comp::template index<Q>())); }
-
-    void prepare() {
-        if constexpr (prepares) {
-            if (prepared_) return;
-            prepared_ = true;
-            auto t0 = clock::now();
-            std::apply([this](auto&... p) { (call_prepare(p), ...); }, policies_);
-            stats_.precompute_seconds += std::chrono::duration<double>(clock::now() - t0).count();
-        }
+    static void prepare_all(void* p, engine_services& s) {
+        auto one = [&]<class Q>(Q& q) {
+            if constexpr (strategy::prepares<Q, check_context>) {
+                check_context ctx = context_of<Q>(s);
+                q.prepare(ctx);
+            }
+        };
+        std::apply([&](auto&... q) { (one(q), ...); }, *static_cast<policies*>(p));
     }
-    template <class Q> void call_prepare(Q& p) {
-        if constexpr (strategy::prepares<Q, context>) {
-            context ctx = context_of<Q>();
-            p.prepare(ctx);
-        }
-    }
-    template <class Q> void call_interleave(Q& p) {
-        if constexpr (strategy::interleaves<Q, context>) {
-            context ctx = context_of<Q>();
-            p.interleave(ctx);
-        }
+    static void interleave_all(void* p, engine_services& s) {
+        auto one = [&]<class Q>(Q& q) {
+            if constexpr (strategy::interleaves<Q, check_context>) {
+                check_context ctx = context_of<Q>(s);
+                q.interleave(ctx);
+            }
+        };
+        std::apply([&](auto&... q) { (one(q), ...); }, *static_cast<policies*>(p));
     }
     /// The strongest verdict of the policies on the current candidate.
-    verdict judge() {
+    static verdict judge_all(void* p, engine_services& s) {
         verdict v = verdict::accept;
-        if constexpr (vets_candidates) {
-            why_.clear();
-            auto one = [&]<class Q>(Q& p) {
-                if constexpr (strategy::vets<Q, context>) {
-                    context ctx = context_of<Q>();
-                    v = std::max(v, p.on_candidate(ctx));
-                }
-            };
-            std::apply([&](auto&... p) { (one(p), ...); }, policies_);
-        }
+        auto one = [&]<class Q>(Q& q) {
+            if constexpr (strategy::vets<Q, check_context>) {
+                check_context ctx = context_of<Q>(s);
+                v = std::max(v, q.on_candidate(ctx));
+            }
+        };
+        std::apply([&](auto&... q) { (one(q), ...); }, *static_cast<policies*>(p));
         return v;
     }
 
-    // --- what the contexts forward (context.hpp) ------------------------------------------------
-
-    void forbid_failing_inputs(std::int32_t kind) {
-        for (std::int32_t c : checks_of_kind_[kind]) {
-            check_limits();
-            auto table = precompute_table<D>(*in_, *g_, cache_, c, opt_.pre_limit, [this] { check_limits(); });
-            auto clauses = support_clauses(g_->checks[c], table);
-            state_clauses_.insert(state_clauses_.end(), std::make_move_iterator(clauses.begin()),
-                                  std::make_move_iterator(clauses.end()));
-        }
+    composition_hooks hooks() {
+        composition_hooks h;
+        h.policies = &policies_;
+        if constexpr (prepares) h.prepare = &prepare_all;
+        if constexpr (interleaves) h.interleave = &interleave_all;
+        if constexpr (vets_candidates) h.judge = &judge_all;
+        h.names = comp::names.data();
+        return h;
     }
 
-    void watch(std::int32_t kind, bool lookahead) {
-        interleaved_[kind] = 1;
-        lookahead_[kind] = lookahead;
-    }
-
-    bool holds(sat::var v) const { return solver_->value(v) == sat::lbool::true_; }
-
-    /// Calls f(c, t, values) on every ground check of `kind` that applies in a
-    /// state of the candidate and fails there, until f returns false.
-    template <class F> void for_each_failure(std::int32_t kind, F&& f) {
-        for (int t = 0; t <= horizon_; ++t)
-            for (std::int32_t c : checks_of_kind_[kind]) {
-                auto atom = [&](std::int32_t a) { return holds(encoder_->state_var(t, a)); };
-                const auto& gc = g_->checks[c];
-                if (!model::applies(gc, atom)) continue;
-                model::read_inputs(gc, atom, values_);
-                if (cache_.feasible(c, values_)) continue;
-                if (opt_.on_refuted) why_.push_back({c, t, values_});
-                if (!f(c)) return;
-            }
-    }
-    bool candidate_holds(std::int32_t kind) {
-        bool ok = true;
-        for_each_failure(kind, [&](std::int32_t) { return ok = false; });
-        return ok;
-    }
-    std::size_t forbid_failures(std::int32_t kind) {
-        std::size_t n = 0;
-        for_each_failure(kind, [&](std::int32_t c) {
-            ++n;
-            stats_.checks[kind].nogoods += nogoods_.add({c, values_});
-            return true;
-        });
-        return n;
-    }
-    std::uint64_t refuted_since_restart() const { return refuted_since_restart_; }
-
-    // --- the formula ------------------------------------------------------------------------------
-
-    /// What holds in every state: the prepared clauses and the nogoods so far
-    /// (those already applied to this solver, when `only_applied`).
-    template <class Sink> void add_state_constraints(Sink& s, const encode::encoder& enc, int t, bool only_applied) {
-        std::vector<sat::lit> c;
-        for (const auto& pc : state_clauses_) {
-            c.clear();
-            for (auto l : pc) c.push_back(enc.state_lit(t, l));
-            s.add_clause(c);
-        }
-        const std::size_t n = only_applied ? nogoods_.applied() : nogoods_.all().size();
-        for (std::size_t k = 0; k < n; ++k) s.add_clause(nogood_store::clause(*g_, enc, nogoods_.all()[k], t));
-    }
-
-    /// A fresh solver and encoding up to makespan n, with everything that must
-    /// survive: the prepared clauses, the nogoods, the blocks of the plans found
-    /// and of the candidates discarded at this makespan.
-    void build(int n) {
-        auto t0 = clock::now();
-        auto on_model = [](void* self) { return static_cast<engine*>(self)->on_total_assignment(); };
-        if constexpr (interleaves) {
-            interleaved_.assign(g_->check_names.size(), 0);
-            lookahead_.assign(g_->check_names.size(), 0);
-            std::apply([this](auto&... p) { (call_interleave(p), ...); }, policies_);
-            propagator_ = std::make_unique<check_propagator<D>>(*g_, cache_, interleaved_, lookahead_);
-            propagator_->on_total_assignment(on_model, this);
-        } else {
-            propagator_ = std::make_unique<model_hook>(model_hook{on_model, this});
-        }
-        solver_ = std::make_unique<solver_type>(*propagator_, opt_.sat);
-        encoder_ = std::make_unique<encode::encoder>(*g_);
-        nogoods_.mark_applied();
-        states_ = 0;
-        goal_added_ = false;
-        grow(n);
-        for (const auto& p : found_) block(p);
-        for (const auto& p : discarded_) block(p);
-        refuted_since_restart_ = 0;
-        stats_.encode_seconds += std::chrono::duration<double>(clock::now() - t0).count();
-    }
-
-    void grow(int n) {
-        for (int t = states_; t <= n; ++t) {
-            encoder_->extend_to(*solver_, t);
-            add_state_constraints(*solver_, *encoder_, t, true);
-            if constexpr (interleaves) propagator_->add_state(*solver_, *encoder_, t);
-        }
-        states_ = std::max(states_, n + 1);
-        horizon_ = n;
-        if (incremental_)
-            activation_ = encoder_->goal_activation(*solver_, n);
-        else if (!goal_added_) {
-            encoder_->add_goal(*solver_, n);
-            goal_added_ = true;
-        }
-    }
-
-    /// Blocks p between solves.
-    void block(const plan& p) {
-        auto c = encoder_->blocking_clause(*solver_, p);
-        if (incremental_) c.push_back(~activation_);
-        solver_->add_clause(c);
-    }
-
-    /// Blocks p inside the running search; false when that needs new variables.
-    bool block_in_search(const plan& p) {
-        auto c = encoder_->blocking_clause_if_ready(p);
-        if (!c) return false;
-        if (incremental_) c->push_back(~activation_);
-        solver_->add_clause_during_search(*c, sat::clause_kind::permanent);
-        return true;
-    }
-
-    /// Excludes candidate p from the running search (or right after it, when
-    /// its clause needs new variables).
-    next_step exclude(plan p) {
-        if (block_in_search(p)) return next_step::resume;
-        pending_ = std::move(p);
-        return next_step::block_and_solve;
-    }
-
-    /// Adds the nogoods recorded since the last time to the running search, in every state.
-    next_step apply_new_nogoods() {
-        for (std::size_t k = nogoods_.applied(); k < nogoods_.all().size(); ++k)
-            for (int t = 0; t < states_; ++t)
-                solver_->add_clause_during_search(nogood_store::clause(*g_, *encoder_, nogoods_.all()[k], t),
-                                                  sat::clause_kind::permanent);
-        nogoods_.mark_applied();
-        return next_step::resume;
-    }
-
-    sat::result solve_once() {
-        check_limits();
-        auto& cfg = solver_->settings();
-        cfg.time_limit = opt_.timeout > 0 ? std::max(1e-3, opt_.timeout - elapsed()) : 0;
-        cfg.interrupt = opt_.interrupt;
-        ++stats_.solves;
-        std::vector<sat::lit> assumptions;
-        if (incremental_) assumptions.push_back(activation_);
-        auto before = solver_->stats();
-        next_ = next_step::done;
-        auto r = solver_->solve(assumptions);
-        const auto& after = solver_->stats();
-        stats_.decisions += after.decisions - before.decisions;
-        stats_.conflicts += after.conflicts - before.conflicts;
-        stats_.propagations += after.propagations - before.propagations;
-        report_progress();
-        if (r == sat::result::unknown) throw limit_reached{};
-        return r;
-    }
-
-    /// The solver's question on a total assignment (that passed the interleaved
-    /// checks): true stops the solve there (next_ says why), false goes on after
-    /// the clauses added here.
-    bool on_total_assignment() {
-        next_ = consider();
-        return next_ != next_step::resume;
-    }
-
-    /// Judges the total assignment of the solver (a candidate plan) and records it.
-    next_step consider() {
-        if (opt_.timeout > 0 && elapsed() >= opt_.timeout) throw_later_ = true;
-        plan p = encoder_->extract([&](sat::var v) { return holds(v); }, horizon_);
-        const verdict v = judge();
-        if (v == verdict::accept) {
-            ++stats_.plans;
-            if (stats_.time_first < 0) stats_.time_first = elapsed();
-            if (opt_.on_plan) opt_.on_plan(p);
-            report_progress();
-            if (opt_.mode == mode::first || stats_.plans >= opt_.max_plans || throw_later_) {
-                if (opt_.keep_plans) plans_->push_back(std::move(p));
-                return next_step::done;
-            }
-            if (opt_.keep_plans) plans_->push_back(p);
-            if constexpr (vets_candidates) found_.push_back(p);  // a restart must keep it blocked
-            return exclude(std::move(p));
-        }
-        ++stats_.infeasible_all;
-        ++refuted_since_restart_;
-        if (stats_.plans == 0) ++stats_.infeasible_first;
-        if (opt_.on_refuted) opt_.on_refuted(p, why_);
-        report_progress();
-        if (throw_later_) return next_step::done;
-        switch (v) {
-        case verdict::discard:
-            discarded_.push_back(p);  // stays excluded across restarts
-            return exclude(std::move(p));
-        case verdict::forbid: return apply_new_nogoods();
-        default: return next_step::rebuild;
-        }
-    }
-
-    /// The initial state is fully known: a checked check that fails there rules
-    /// out every plan at every makespan, so there is nothing to search.
-    bool initial_state_fails(solve_result& out) {
-        for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
-            if (comp::names[g_->checks[c].kind] == "none") continue;
-            const auto& gc = g_->checks[c];
-            if (!model::applies(gc, g_->initial)) continue;
-            model::read_inputs(gc, g_->initial, values_);
-            if (cache_.feasible(c, values_)) continue;
-            out.initial_state_refutation = refutation{c, 0, values_};
-            return true;
-        }
-        return false;
-    }
-
-    void search(int makespan, solve_result& out) {
-        plans_ = &out.plans;
-        incremental_ = opt_.incremental_max >= 0;
-        if (initial_state_fails(out)) return;
-        prepare();
-        const int first_n = incremental_ ? 0 : makespan;
-        const int last_n = incremental_ ? opt_.incremental_max : makespan;
-        build(first_n);
-        for (int n = first_n; n <= last_n; ++n) {
-            if (n > first_n) {
-                found_.clear();  // plans of another makespan: their blocks would be wrong here
-                discarded_.clear();
-                grow(n);
-            }
-            stats_.horizon = n;
-            while (solve_once() == sat::result::sat) {
-                if (throw_later_) throw limit_reached{};
-                if (next_ == next_step::done) return;
-                if (next_ == next_step::block_and_solve) {
-                    block(pending_);
-                } else if (next_ == next_step::rebuild) {
-                    ++stats_.restarts;
-                    build(n);
-                }
-            }
-            if (stats_.plans > 0) return;  // the smallest makespan (incremental) is done
-        }
-    }
-
-    void report_progress() {
-        if (!opt_.on_progress) return;
-        const double now = elapsed();
-        if (now < next_progress_) return;
-        next_progress_ = now + opt_.progress_interval;
-        opt_.on_progress(progress{stats_.plans, stats_.plans + stats_.infeasible_all, stats_.conflicts, now});
-    }
-
-    void finish(solve_result& out) {
-        stats_.time_all = elapsed();
-        stats_.feasible_pct =
-            stats_.plans + stats_.infeasible_all ? 100.0 * stats_.plans / (stats_.plans + stats_.infeasible_all) : 0;
-        if (solver_) {
-            stats_.variables = static_cast<std::uint64_t>(solver_->num_vars());
-            stats_.clauses = solver_->num_clauses();
-        }
-        if constexpr (interleaves)
-            if (propagator_)
-                for (std::size_t k = 0; k < stats_.checks.size(); ++k) stats_.checks[k].nogoods += propagator_->nogoods(k);
-        out.stats = std::move(stats_);
-    }
-
-    const typename D::instance* in_;
-    const model::ground_problem* g_;
-    solve_options opt_;
-    clock::time_point start_;
-    statistics stats_;
-    check_cache<D> cache_;
-    [[no_unique_address]] std::tuple<P...> policies_;
-    std::vector<std::vector<std::int32_t>> checks_of_kind_;  // ground checks of each check kind
-    bool prepared_ = false, incremental_ = false, goal_added_ = false, throw_later_ = false;
-    std::vector<std::vector<model::literal>> state_clauses_;  // what prepare() forbids, over one state
-    std::vector<char> interleaved_, lookahead_;               // per check kind, from interleave()
-    std::unique_ptr<propagator_type> propagator_;
-    std::unique_ptr<solver_type> solver_;
-    std::unique_ptr<encode::encoder> encoder_;
-    int states_ = 0, horizon_ = 0;
-    sat::lit activation_ = sat::no_lit;
-    std::vector<plan>* plans_ = nullptr;
-    std::vector<plan> found_, discarded_;  // blocks a restart must keep: feasible plans, discarded candidates
-    plan pending_;
-    next_step next_ = next_step::done;
-    nogood_store nogoods_;
-    std::uint64_t refuted_since_restart_ = 0;
-    std::vector<int> values_;
-    std::vector<refutation> why_;  // the failures of the current candidate (for on_refuted)
-    double next_progress_ = 0;
+    [[no_unique_address]] policies policies_;  // before core_, which holds their address
+    core_type core_;
 };
 
 } // namespace hybrid::strategy
