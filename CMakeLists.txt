@@ -98,8 +98,10 @@ set(HYBRID_SHARED_DIR "${CMAKE_CURRENT_SOURCE_DIR}/../shared" CACHE PATH "Option
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 2 REQUIRED CONFIG)
 
-if(HYBRID_BUILD_TOOLS)
+if(HYBRID_BUILD_TOOLS OR HYBRID_BUILD_TESTS)
   add_subdirectory(examples)
+endif()
+if(HYBRID_BUILD_TOOLS)
   add_subdirectory(tools)
 endif()
 find_package(Doxygen QUIET)  # the `docs` target (API reference) only when Doxygen is installed

@@ -1,6 +1,7 @@
-# hybrid-plan: one translation unit per domain, so that each domain's planners
-# (8^checks instantiations) compile in parallel.
+# hybrid-plan: one translation unit per domain; each domain's planners (8^checks
+# instantiations) come compiled from examples/<domain>/planners.cpp.
 hybrid_add_tool(hybrid-plan
   hybrid-plan/main.cpp
   hybrid-plan/legged.cpp
   hybrid-plan/manipulation.cpp)
+target_link_libraries(hybrid-plan PRIVATE hybrid_legged_planners hybrid_manipulation_planners)

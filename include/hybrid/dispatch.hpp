@@ -8,7 +8,11 @@
 //     hybrid::solve_result r = p->solve(options);
 //
 // With k checks that is 8^k planner types; a user who wants one combination
-// writes its planner type directly (planner.hpp) and instantiates one.
+// writes its planner type directly (planner.hpp) and instantiates one. A
+// program that dispatches in several places compiles them once:
+//
+//     HYBRID_EXTERN_PLANNERS(legged::domain);       // in a header: made elsewhere
+//     HYBRID_INSTANTIATE_PLANNERS(legged::domain);  // in one source file: made here
 #include <array>
 #include <memory>
 #include <optional>
@@ -129,4 +133,14 @@ template <class D> std::vector<std::string> check_names() {
 }
 
 } // namespace hybrid
+
+/// Declares that make_planner<D> (with every planner of D) is instantiated in
+/// another translation unit, by HYBRID_INSTANTIATE_PLANNERS(D).
+#define HYBRID_EXTERN_PLANNERS(D)                                                                            \
+    extern template std::unique_ptr<::hybrid::any_planner<D>> hybrid::make_planner<D>(                        \
+        const D::instance&, const std::vector<::hybrid::strategy_choice>&)
+/// Instantiates make_planner<D>, with every planner of D, in this translation unit.
+#define HYBRID_INSTANTIATE_PLANNERS(D)                                                                       \
+    template std::unique_ptr<::hybrid::any_planner<D>> hybrid::make_planner<D>(const D::instance&,           \
+                                                                               const std::vector<::hybrid::strategy_choice>&)
 HYBRID_GCC_FALSE_POSITIVES_ON

@@ -14,11 +14,13 @@
 #include <hybrid/model/explore.hpp>
 
 #include "legged/domain.hpp"
+#include "legged/planners.hpp"
 #include "legged/load.hpp"
 #include "manipulation/domain.hpp"
+#include "manipulation/planners.hpp"
 #include "manipulation/load.hpp"
 #include "support/planning.hpp"
-#include "support/toy_domain.hpp"
+#include "support/toy_planners.hpp"
 #include "tutorial/fetch.hpp"
 
 using namespace hybrid;
@@ -210,8 +212,9 @@ int minisat(const std::string& cnf) {
 
 template <class D> void check_dimacs(const typename D::instance& in, const std::string& spec, int n) {
     auto choices = parse_strategy_spec(spec, check_names<D>());
-    with_planner<D>(choices, [&]<class P>(P*) {
-        P p(in);
+    {
+        const auto chosen = make_planner<D>(in, choices);
+        const any_planner<D>& p = *chosen;
         std::ostringstream out;
         p.write_dimacs(out, {.makespan = n});
         std::size_t clauses = 0;
@@ -224,7 +227,7 @@ template <class D> void check_dimacs(const typename D::instance& in, const std::
         }
         bool ours = p.solve({.mode = mode::first, .makespan = n}).stats.plans > 0;
         CHECK(ms == (ours ? 10 : 20));
-    });
+    }
 }
 } // namespace
 

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "legged/domain.hpp"
+#include "legged/planners.hpp"
 #include "legged/load.hpp"
 #include "support/expected_plans.hpp"
 

@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include "manipulation/domain.hpp"
+#include "manipulation/planners.hpp"
 #include "manipulation/load.hpp"
 #include "support/expected_plans.hpp"
 

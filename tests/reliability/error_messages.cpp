@@ -5,7 +5,7 @@
 
 #include <hybrid/dispatch.hpp>
 
-#include "support/toy_domain.hpp"
+#include "support/toy_planners.hpp"
 
 namespace {
 const std::vector<std::string> checks{"leg", "bal"};

@@ -70,12 +70,12 @@ void every_spec_agrees_with_enumeration(std::uint64_t seed, int wanted, Generate
             const std::uint64_t expected = hybrid::model::count_plans(g, in.horizon, passes<D>(in, g, checked));
             std::set<std::string> plans;
             bool refused = false;
-            hybrid::with_planner<D>(choices, [&]<class P>(P*) {
-                const P planner(in);
+            [&] {
+                const auto planner = hybrid::make_planner<D>(in, choices);
                 INFO("spec " << spec);
                 hybrid::solve_result r;
                 try {
-                    r = planner.solve({.mode = hybrid::mode::all, .max_plans = 100000, .timeout = 60});
+                    r = planner->solve({.mode = hybrid::mode::all, .max_plans = 100000, .timeout = 60});
                 } catch (const hybrid::usage_error& e) {  // Pre on a space above pre_limit: refused by design
                     REQUIRE_THAT(e.what(), Catch::Contains("more than the limit of"));
                     refused = true;
@@ -84,11 +84,11 @@ void every_spec_agrees_with_enumeration(std::uint64_t seed, int wanted, Generate
                 REQUIRE_FALSE(r.stats.timed_out);
                 REQUIRE(r.stats.plans == r.plans.size());
                 for (const auto& p : r.plans) {
-                    REQUIRE_FALSE(planner.validate(p, false));
-                    plans.insert(hybrid::canonical(planner.problem(), p));
+                    REQUIRE_FALSE(planner->validate(p, false));
+                    plans.insert(hybrid::canonical(planner->problem(), p));
                 }
                 REQUIRE(plans.size() == r.plans.size());  // no plan twice
-            });
+            }();
             if (refused) continue;
             INFO("spec " << spec);
             REQUIRE(plans.size() == expected);

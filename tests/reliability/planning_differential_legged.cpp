@@ -1,6 +1,7 @@
 // Every strategy spec of the legged domain against breadth-first enumeration, on random
 // 4x4 and 5x4 instances (planning_differential.hpp).
 #include "legged/domain.hpp"
+#include "legged/planners.hpp"
 #include "legged/load.hpp"
 
 #include "reliability/planning_differential.hpp"

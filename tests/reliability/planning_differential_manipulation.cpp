@@ -1,6 +1,7 @@
 // Every strategy spec of the manipulation domain against breadth-first enumeration, on
 // random 4x4 and 5x4 instances (planning_differential.hpp).
 #include "manipulation/domain.hpp"
+#include "manipulation/planners.hpp"
 #include "manipulation/load.hpp"
 
 #include "reliability/planning_differential.hpp"

@@ -6,11 +6,13 @@
 #include <hybrid/model/explore.hpp>
 
 #include "legged/domain.hpp"
+#include "legged/planners.hpp"
 #include "legged/load.hpp"
 #include "manipulation/domain.hpp"
+#include "manipulation/planners.hpp"
 #include "manipulation/load.hpp"
 #include "support/combinations.hpp"
-#include "support/toy_domain.hpp"
+#include "support/toy_planners.hpp"
 #include "tutorial/fetch.hpp"
 
 using test_support::check_all_combinations;

@@ -5,7 +5,7 @@
 
 #include "policies/filter_then_replan.hpp"
 #include "support/planning.hpp"
-#include "support/toy_domain.hpp"
+#include "support/toy_planners.hpp"
 
 using namespace hybrid;
 
@@ -92,8 +92,8 @@ TEST_CASE("a failing initial state is reported and nothing is searched") {
     in.max_on = -1;  // power fails on S0, every lamp off
     for (const auto& spec : {"power=pre", "power=int", "power=filt", "power=repl"}) {
         CAPTURE(spec);
-        const auto r = with_planner<toy::domain>(parse_strategy_spec(spec, check_names<toy::domain>()),
-                                                 [&]<class P>(P*) { return P(in).solve({.mode = mode::all}); });
+        const auto r = make_planner<toy::domain>(in, parse_strategy_spec(spec, check_names<toy::domain>()))
+                           ->solve({.mode = mode::all});
         REQUIRE(r.initial_state_refutation);
         CHECK(r.initial_state_refutation->state == 0);
         CHECK(r.stats.plans == 0);

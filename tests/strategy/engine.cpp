@@ -5,11 +5,13 @@
 #include <catch2/catch.hpp>
 
 #include "legged/domain.hpp"
+#include "legged/planners.hpp"
 #include "legged/load.hpp"
 #include "manipulation/domain.hpp"
+#include "manipulation/planners.hpp"
 #include "manipulation/load.hpp"
 #include "support/planning.hpp"
-#include "support/toy_domain.hpp"
+#include "support/toy_planners.hpp"
 
 using namespace hybrid;
 using test_support::run_spec;
@@ -23,8 +25,9 @@ const std::vector<std::string> post_checked = {"all=filt", "all=repl", "all=repl
 /// simulator and the check itself; returns the number of refuted candidates.
 template <class D> std::uint64_t check_refutations(const typename D::instance& in, const std::string& spec) {
     std::uint64_t refuted = 0;
-    with_planner<D>(parse_strategy_spec(spec, check_names<D>()), [&]<class P>(P*) {
-        P planner(in);
+    {
+        const auto chosen = make_planner<D>(in, parse_strategy_spec(spec, check_names<D>()));
+        const any_planner<D>& planner = *chosen;
         const auto& g = planner.problem();
         solve_options opt{.mode = mode::all};
         opt.on_refuted = [&](const plan& p, const std::vector<refutation>& why) {
@@ -48,7 +51,7 @@ template <class D> std::uint64_t check_refutations(const typename D::instance& i
         auto r = planner.solve(opt);
         CHECK(r.stats.infeasible_all == refuted);
         for (const auto& p : r.plans) CHECK_FALSE(planner.validate(p));
-    });
+    }
     return refuted;
 }
 } // namespace

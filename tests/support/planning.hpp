@@ -1,7 +1,9 @@
 #pragma once
 // Helpers for the planning tests: the shipped instance files and their
 // reference counts, and running one strategy spec on a domain through the
-// run-time dispatch (dispatch.hpp), with the plans as canonical strings.
+// run-time dispatch (dispatch.hpp), with the plans as canonical strings. A test
+// of an example domain includes its planners.hpp, so that the domain's planners
+// are compiled once (examples/CMakeLists.txt), not in every test.
 #include <filesystem>
 #include <fstream>
 #include <set>
@@ -57,18 +59,15 @@ struct run_result {
 /// validates every plan it returns.
 template <class D>
 run_result run_spec(const typename D::instance& in, const std::string& spec, hybrid::solve_options opt) {
-    auto choices = hybrid::parse_strategy_spec(spec, hybrid::check_names<D>());
-    return hybrid::with_planner<D>(choices, [&]<class P>(P*) {
-        P planner(in);
-        auto r = planner.solve(opt);
-        run_result out;
-        out.stats = r.stats;
-        for (const auto& p : r.plans) {
-            out.plans.push_back(hybrid::canonical(planner.problem(), p));
-            if (auto why = planner.validate(p)) out.invalid.push_back(out.plans.back() + ": " + *why);
-        }
-        return out;
-    });
+    const auto planner = hybrid::make_planner<D>(in, hybrid::parse_strategy_spec(spec, hybrid::check_names<D>()));
+    auto r = planner->solve(opt);
+    run_result out;
+    out.stats = r.stats;
+    for (const auto& p : r.plans) {
+        out.plans.push_back(hybrid::canonical(planner->problem(), p));
+        if (auto why = planner->validate(p)) out.invalid.push_back(out.plans.back() + ": " + *why);
+    }
+    return out;
 }
 
 /// Every spec that gives each check of D one of the eight strategy names.

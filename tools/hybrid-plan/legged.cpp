@@ -5,6 +5,7 @@
 #include <hybrid_tools/cli/plan_run.hpp>
 
 #include "legged/domain.hpp"
+#include "legged/planners.hpp"
 #include "legged/load.hpp"
 #include "render/render.hpp"
 

@@ -5,6 +5,7 @@
 #include <hybrid_tools/cli/plan_run.hpp>
 
 #include "manipulation/domain.hpp"
+#include "manipulation/planners.hpp"
 #include "manipulation/load.hpp"
 #include "render/render.hpp"
 

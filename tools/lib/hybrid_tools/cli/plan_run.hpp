@@ -1,6 +1,6 @@
 #pragma once
 // The planning flow of a planning tool, for any domain: the strategy spec picks
-// one of the domain's compile-time planners (hybrid::with_planner), which
+// one of the domain's compile-time planners (hybrid::make_planner), which
 // optionally writes its CNF, then solves; the result is printed as one JSON
 // object. What only some domains have (drawing a plan, dumping a check's
 // table) comes in as hooks.
@@ -8,6 +8,7 @@
 #include <fstream>
 #include <functional>
 #include <iostream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -87,8 +88,9 @@ template <class D> int run_plan(const typename D::instance& in, const plan_reque
     std::string name;
     if constexpr (requires { in.name; }) name = in.name;
     guard.describe_run(name, normalised_spec(checks, choices), r.options.mode == mode::first ? "first" : "all");
-    return with_planner<D>(choices, [&]<class P>(P*) {
-        const P planner(in);
+    {
+        const std::unique_ptr<any_planner<D>> chosen = make_planner<D>(in, choices);
+        const any_planner<D>& planner = *chosen;
         if (r.dimacs_path) write_dimacs_file(planner, *r.dimacs_path, r.options);
         std::size_t winner = 0;
         solve_result result;
@@ -98,7 +100,7 @@ template <class D> int run_plan(const typename D::instance& in, const plan_reque
             if constexpr (requires { in.horizon; })
                 if (n < 0) n = static_cast<int>(in.horizon);
             if (n < 0) throw command_line_error("--search states: the instance has no horizon");
-            search::states::state_engine<D> states(in, planner.problem(), P::strategies(), r.options);
+            search::states::state_engine<D> states(in, planner.problem(), planner.strategies(), r.options);
             result = states.run(n);
         } else if (r.portfolio > 1) {
             auto raced = solve_portfolio([&](const solve_options& o) { return planner.solve(o); }, r.options,
@@ -119,11 +121,6 @@ template <class D> int run_plan(const typename D::instance& in, const plan_reque
             if (result.plans.empty()) std::cerr << tool << ": --render: no feasible plan to draw\n";
             else hooks.render(*r.render_path, in, planner.problem(), result.plans.front());
         }
-
-        // The statistics name each check's strategy as the spec does (int-la, repl-inc, ...).
-        for (auto& c : result.stats.checks)
-            for (std::size_t k = 0; k < checks.size(); ++k)
-                if (c.name == checks[k]) c.strategy = strategy_label(choices[k]);
 
         const bool incremental = r.options.incremental_max >= 0;
         json_object out;
@@ -146,7 +143,7 @@ template <class D> int run_plan(const typename D::instance& in, const plan_reque
         if (!guard.claim_report()) guard.wait_for_exit();
         std::cout << out.dump(2) << '\n';
         return interrupted ? exit_interrupted : result.stats.timed_out ? exit_timed_out : exit_completed;
-    });
+    }
 }
 
 /// The guard armed for `r`, the run under run_tool, and out of memory answered with

@@ -1,0 +1,3 @@
+#include "planners.hpp"
+
+HYBRID_INSTANTIATE_PLANNERS(manipulation::domain);

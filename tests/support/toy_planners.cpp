@@ -1,0 +1,3 @@
+#include "toy_planners.hpp"
+
+HYBRID_INSTANTIATE_PLANNERS(toy::domain);

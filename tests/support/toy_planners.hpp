@@ -1,0 +1,8 @@
+#pragma once
+// Every planner of the toy domain, compiled once (toy_planners.cpp, linked
+// into every test), as the example domains' planners are.
+#include <hybrid/dispatch.hpp>
+
+#include "toy_domain.hpp"
+
+HYBRID_EXTERN_PLANNERS(toy::domain);
