@@ -13,17 +13,18 @@
 #include <hybrid/model/validate.hpp>
 #include <hybrid/planner.hpp>
 #include <hybrid/search/states/engine.hpp>
-#include <hybrid/search/states/solve.hpp>
 #include <hybrid/dispatch.hpp>
 #include <hybrid/search/state_space.hpp>
 #include <hybrid/strategy/spec.hpp>
 
 #include "legged/domain.hpp"
+#include "legged/planners.hpp"
 #include "legged/load.hpp"
 #include "manipulation/domain.hpp"
+#include "manipulation/planners.hpp"
 #include "manipulation/load.hpp"
 #include "support/planning.hpp"
-#include "support/toy_domain.hpp"
+#include "support/toy_planners.hpp"
 
 using namespace hybrid;
 
@@ -71,15 +72,13 @@ outcome solve_sat(const typename D::instance& in, const model::ground_problem& g
                   const solve_options& opt, int n) {
     solve_options o = opt;
     o.makespan = n;
-    return with_planner<D>(parse_strategy_spec(spec, names<D>()), [&]<class P>(P*) {
-        auto r = P(in).solve(o);
-        outcome out{{}, {}, r.stats};
-        for (const auto& p : r.plans) {
-            out.plans.push_back(canonical(g, p));
-            if (auto why = model::validate<D>(in, g, p, spec != "all=none")) out.invalid.push_back(out.plans.back() + ": " + *why);
-        }
-        return out;
-    });
+    auto r = make_planner<D>(in, parse_strategy_spec(spec, names<D>()))->solve(o);
+    outcome out{{}, {}, r.stats};
+    for (const auto& p : r.plans) {
+        out.plans.push_back(canonical(g, p));
+        if (auto why = model::validate<D>(in, g, p, spec != "all=none")) out.invalid.push_back(out.plans.back() + ": " + *why);
+    }
+    return out;
 }
 
 /// Both searches on one instance: the same plans (all of them when neither is capped).
@@ -237,15 +236,6 @@ TEST_CASE("search/states: a layer limit stops the search with partial statistics
     auto rm = m.run(static_cast<int>(in.horizon));
     CHECK(rm.stats.memory_out);
     CHECK(rm.stats.stop_reason.find("MiB") != std::string::npos);
-}
-
-TEST_CASE("search/states: a planner's composition solved by the state-space search") {
-    const auto in = legged::load_instance(test_support::instance_file("legged/ll-02.json"));
-    planner<legged::domain, Pre<legged::leg_reach>, Interleaved<legged::balance>> p(in);
-    auto r = search::states::solve(p, {.mode = mode::all});
-    CHECK(r.stats.plans == 30);
-    CHECK(r.stats.checks.at(0).strategy == std::string("pre"));
-    for (const auto& plan : r.plans) CHECK_FALSE(p.validate(plan));
 }
 
 TEST_CASE("search/states: a planner with the state-space search template") {
