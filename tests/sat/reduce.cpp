@@ -8,25 +8,29 @@ using namespace sat_test;
 
 TEST_CASE("reduce keeps core clauses and reasons, halves the local tier", "[sat][reduce]") {
     solver<> s;
-    const int n = 40;
+    const int n = 120;
     s.reserve_vars(n);
-    std::mt19937_64 rng(5);
     std::vector<clause_ref> core, local;
-    for (int i = 0; i < 30; ++i) {
+    for (int i = 0; i < 30; ++i) {  // on disjoint variables, so that one clause alone can be made a reason
         std::vector<lit> c;
-        for (int k = 0; k < 4; ++k) c.push_back(lit::make(static_cast<var>((5 * i + k) % (n - 1)) + 1, k & 1));
+        for (int k = 0; k < 4; ++k) c.push_back(lit::make(static_cast<var>(4 * i + k), k & 1));
         const unsigned lbd = i < 5 ? 2 : 10;
         const clause_ref r = internals::add_learnt(s, c, lbd);
         internals::set_activity(s, r, static_cast<float>(i));
         (i < 5 ? core : local).push_back(r);
     }
-    // Make the lowest-activity local clause the reason of an assignment: its first literal
-    // becomes true through it.
+    // Make the lowest-activity local clause the reason of an assignment: deciding its other
+    // literals false makes it unit, and propagation makes its first literal true through it.
     const clause_ref reason = local.front();
     const lit implied = internals::arena(s).literal(reason, 0);
-    s.reserve_vars(n);
-    internals::decide(s, lit::positive(0));
-    internals::assign(s, implied, reason);
+    std::vector<lit> others;  // read before propagation reorders the clause
+    for (std::uint32_t k = 1; k < internals::arena(s).size(reason); ++k) others.push_back(internals::arena(s).literal(reason, k));
+    for (lit other : others) {
+        internals::decide(s, ~other);
+        REQUIRE(internals::propagate_units(s));
+    }
+    REQUIRE(s.value(implied) == lbool::true_);
+    REQUIRE(internals::reason(s, implied.variable()) == reason);
     const std::size_t before = internals::learnts(s).size();
     internals::reduce(s);
     const auto& after = internals::learnts(s);
