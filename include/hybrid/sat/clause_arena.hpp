@@ -7,6 +7,7 @@
 //
 // Binary clauses never live here: they sit in the watch lists (watch.hpp).
 #include <bit>
+#include <cassert>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -19,37 +20,57 @@ using clause_ref = std::uint32_t;
 
 class clause_arena {
 public:
-    // Header layout: word 0 = size; word 1 = flags (bit 0 learnt, bit 1 garbage,
-    // bit 2 used since the last reduction, bits 3.. lbd); word 2 = activity (a float).
+    // Header layout: three words, then the literal codes.
+    static constexpr std::uint32_t size_word = 0;      // number of literals
+    static constexpr std::uint32_t flags_word = 1;     // the flag bits below, and the lbd above them
+    static constexpr std::uint32_t activity_word = 2;  // a float
     static constexpr std::uint32_t header_words = 3;
 
+    static constexpr std::uint32_t learnt_bit = 1u << 0;
+    static constexpr std::uint32_t garbage_bit = 1u << 1;
+    static constexpr std::uint32_t used_bit = 1u << 2;  // took part in a conflict since the last reduction
+    static constexpr unsigned lbd_shift = 3;            // the lbd is the rest of the flags word
+    static constexpr std::uint32_t flag_mask = (1u << lbd_shift) - 1;
+    static constexpr unsigned max_lbd = ~0u >> lbd_shift;
+    static_assert((learnt_bit | garbage_bit | used_bit) == flag_mask, "the flag bits fill the field below the lbd");
+
+    /// The arena never grows beyond this many words: a reason word (watch.hpp) holds either
+    /// a clause_ref or a literal under the top bit, so every reference stays below 2^31.
+    static constexpr std::size_t max_words = std::size_t{1} << 31;
+
     clause_ref allocate(std::span<const lit> literals, bool learnt, unsigned lbd) {
+        assert(literals.size() <= max_words - header_words);
+        assert(words_.size() <= max_words - header_words - literals.size());  // so the reference is below 2^31
         const auto ref = static_cast<clause_ref>(words_.size());
         words_.push_back(static_cast<std::uint32_t>(literals.size()));
-        words_.push_back((learnt ? 1u : 0u) | (lbd << 3));
+        words_.push_back((learnt ? learnt_bit : 0u) | (lbd << lbd_shift));
         words_.push_back(std::bit_cast<std::uint32_t>(0.0f));
         for (lit l : literals) words_.push_back(l.code);
         return ref;
     }
 
-    std::uint32_t size(clause_ref c) const { return words_[c]; }
+    std::uint32_t size(clause_ref c) const { return words_[c + size_word]; }
     /// The literal codes of a clause; position 0 is the implied literal when it is a reason.
     std::uint32_t* literals(clause_ref c) { return words_.data() + c + header_words; }
     const std::uint32_t* literals(clause_ref c) const { return words_.data() + c + header_words; }
     lit literal(clause_ref c, std::uint32_t i) const { return lit{words_[c + header_words + i]}; }
 
-    bool learnt(clause_ref c) const { return words_[c + 1] & 1u; }
-    bool garbage(clause_ref c) const { return words_[c + 1] & 2u; }
-    bool used(clause_ref c) const { return words_[c + 1] & 4u; }
-    unsigned lbd(clause_ref c) const { return words_[c + 1] >> 3; }
-    void set_used(clause_ref c, bool u) { words_[c + 1] = (words_[c + 1] & ~4u) | (u ? 4u : 0u); }
-    void set_lbd(clause_ref c, unsigned lbd) { words_[c + 1] = (words_[c + 1] & 7u) | (lbd << 3); }
+    bool learnt(clause_ref c) const { return words_[c + flags_word] & learnt_bit; }
+    bool garbage(clause_ref c) const { return words_[c + flags_word] & garbage_bit; }
+    bool used(clause_ref c) const { return words_[c + flags_word] & used_bit; }
+    unsigned lbd(clause_ref c) const { return words_[c + flags_word] >> lbd_shift; }
+    void set_used(clause_ref c, bool u) {
+        words_[c + flags_word] = (words_[c + flags_word] & ~used_bit) | (u ? used_bit : 0u);
+    }
+    void set_lbd(clause_ref c, unsigned lbd) {
+        words_[c + flags_word] = (words_[c + flags_word] & flag_mask) | (lbd << lbd_shift);
+    }
     void mark_garbage(clause_ref c) {
-        words_[c + 1] |= 2u;
+        words_[c + flags_word] |= garbage_bit;
         wasted_ += header_words + size(c);
     }
-    float activity(clause_ref c) const { return std::bit_cast<float>(words_[c + 2]); }
-    void set_activity(clause_ref c, float a) { words_[c + 2] = std::bit_cast<std::uint32_t>(a); }
+    float activity(clause_ref c) const { return std::bit_cast<float>(words_[c + activity_word]); }
+    void set_activity(clause_ref c, float a) { words_[c + activity_word] = std::bit_cast<std::uint32_t>(a); }
 
     std::size_t total_words() const { return words_.size(); }
     std::size_t wasted_words() const { return wasted_; }
@@ -62,8 +83,8 @@ public:
     void compact(Forward&& forward) {
         std::size_t to = 0;
         for (std::size_t from = 0; from < words_.size();) {
-            const std::size_t length = header_words + words_[from];
-            if (!(words_[from + 1] & 2u)) {
+            const std::size_t length = header_words + words_[from + size_word];
+            if (!(words_[from + flags_word] & garbage_bit)) {
                 if (to != from)
                     for (std::size_t k = 0; k < length; ++k) words_[to + k] = words_[from + k];
                 forward(static_cast<clause_ref>(from), static_cast<clause_ref>(to));

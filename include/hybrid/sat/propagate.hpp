@@ -2,6 +2,8 @@
 // Problem specification, the assignment, and unit propagation with two watched literals
 // (Moskewicz et al., Chaff, DAC 2001) and blockers (MiniSat 2.2; Chu, Harwood & Stuckey,
 // "Cache conscious data structures for Boolean satisfiability solvers", JSAT 2009).
+#include <cassert>
+
 #include "solver.hpp"
 
 namespace hybrid::sat {
@@ -39,6 +41,7 @@ constexpr std::uint64_t mix(std::uint64_t x) {
 template <class P>
 var solver<P>::new_var() {
     const var v = num_vars();
+    assert(v < max_vars);  // literal codes must stay below the binary-reason flag (watch.hpp)
     vars_.push_back({0, reason_none});
     values_.push_back(0);
     values_.push_back(0);
@@ -177,7 +180,7 @@ bool solver<P>::propagate_units() {
             if (w.is_binary()) {
                 *j++ = w;
                 if (blocker_value == 0) {
-                    assign(lit{w.blocker}, reason_binary_flag | false_code);
+                    assign(lit{w.blocker}, binary_reason(lit{false_code}));
                     continue;
                 }
                 conflict_binary_[0] = lit{false_code};
@@ -198,7 +201,7 @@ bool solver<P>::propagate_units() {
                 *j++ = {first, w.clause};
                 continue;
             }
-            const std::uint32_t size = header[0];
+            const std::uint32_t size = header[clause_arena::size_word];
             bool moved = false;
             for (std::uint32_t k = 2; k < size; ++k) {
                 if (values[literals[k]] >= 0) {
