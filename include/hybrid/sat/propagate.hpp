@@ -2,6 +2,12 @@
 // Problem specification, the assignment, and unit propagation with two watched literals
 // (Moskewicz et al., Chaff, DAC 2001) and blockers (MiniSat 2.2; Chu, Harwood & Stuckey,
 // "Cache conscious data structures for Boolean satisfiability solvers", JSAT 2009).
+//
+// The watch invariant: an arena clause is watched by its literals 0 and 1, a binary
+// clause by both of its literals; once the falsity of a watched literal has been
+// propagated, its clause holds a true literal of a level no higher (the blocker or the
+// other watch), or propagation has reported the clause as a conflict. Backtracking keeps
+// it, so a clause can never be unit or false without its watches knowing.
 #include <cassert>
 
 #include "solver.hpp"
@@ -100,8 +106,13 @@ bool solver<P>::add_clause(std::span<const lit> literals) {
     return true;
 }
 
+/// Requires: at least two literals of distinct variables; literals[0] and literals[1] may be
+///           watched (the caller keeps the watch invariant).
+/// Ensures:  the clause is watched by literals[0] and literals[1]; the result is the reason
+///           that implies literals[0] by it.
 template <class P>
 std::uint32_t solver<P>::attach(std::span<const lit> literals, bool learnt, unsigned lbd) {
+    assert(literals.size() >= 2 && literals[0].variable() != literals[1].variable());
     if (!learnt) ++irredundant_clauses_;
     const lit a = literals[0], b = literals[1];
     if (literals.size() == 2) {
@@ -118,8 +129,14 @@ std::uint32_t solver<P>::attach(std::span<const lit> literals, bool learnt, unsi
 
 // --- the assignment ---------------------------------------------------------------------------
 
+/// Requires: l is unassigned; reason is reason_none, a binary reason whose other literal is
+///           false, or an arena clause with l at position 0 (and the rest false: trail_holds).
+/// Ensures:  l is true at the current level, last on the trail, not yet propagated.
 template <class P>
 inline void solver<P>::assign(lit l, std::uint32_t reason) {
+    assert(values_[l.code] == 0 && values_[l.code ^ 1u] == 0);
+    assert(reason == reason_none || (is_binary_reason(reason) ? values_[binary_reason_literal(reason).code] < 0
+                                                               : arena_.literal(reason, 0) == l));
     values_[l.code] = 1;
     values_[l.code ^ 1u] = -1;
     const var v = l.variable();
@@ -130,14 +147,21 @@ inline void solver<P>::assign(lit l, std::uint32_t reason) {
     }
 }
 
+/// Requires: the trail is fully propagated (a decision follows propagation).
 template <class P>
 void solver<P>::new_decision_level() {
+    assert(queue_head_ == trail_.size());
     trail_limits_.push_back(static_cast<int>(trail_.size()));
     if constexpr (hook_new_level) propagator_->notify_new_decision_level(*this);
 }
 
+/// Requires: level >= 0.
+/// Ensures:  decision_level() == min(level, the old level); the assignments of the levels
+///           above are undone (saving their phases), their variables are back in the order
+///           heap, and the whole remaining trail counts as propagated.
 template <class P>
 void solver<P>::backtrack(int level) {
+    assert(level >= 0);
     if (decision_level() <= level) return;
     const std::size_t limit = static_cast<std::size_t>(trail_limits_[level]);
     const bool save = config_.phase_saving;
@@ -152,13 +176,21 @@ void solver<P>::backtrack(int level) {
     trail_.resize(limit);
     trail_limits_.resize(level);
     queue_head_ = limit;
+    assert(trail_.empty() || vars_[trail_.back().variable()].level <= level);
     if constexpr (hook_backtrack) propagator_->notify_backtrack(*this, level);
 }
 
 // --- unit propagation -------------------------------------------------------------------------
 
+/// Requires: the watch invariant for trail_[0..queue_head_).
+/// Ensures:  true: queue_head_ == trail_.size(), and the watch invariant holds for the whole
+///           trail: no clause is unit or false. false: conflict_ names a clause whose
+///           literals are all false (conflict_binary_ for a binary one), queue_head_ ==
+///           trail_.size(), and every watch list is intact. The arena is never reallocated
+///           here, so the raw words stay valid through the loop.
 template <class P>
 bool solver<P>::propagate_units() {
+    assert(queue_head_ <= trail_.size());
     std::int8_t* const values = values_.data();
     std::uint64_t propagated = 0;
     bool ok = true;
@@ -189,6 +221,7 @@ bool solver<P>::propagate_units() {
                 ok = false;
                 break;
             }
+            assert(w.clause < arena_.total_words() && !arena_.garbage(w.clause));
             std::uint32_t* const header = words + w.clause;
             std::uint32_t* const literals = header + clause_arena::header_words;
             // Keep the false literal at position 1, so that literal 0 is the implied one.
@@ -196,6 +229,7 @@ bool solver<P>::propagate_units() {
                 literals[0] = literals[1];
                 literals[1] = false_code;
             }
+            assert(literals[1] == false_code);  // a clause is watched by its first two literals
             const std::uint32_t first = literals[0];
             if (first != w.blocker && values[first] > 0) {
                 *j++ = {first, w.clause};
@@ -231,9 +265,13 @@ bool solver<P>::propagate_units() {
         list.resize(static_cast<std::size_t>(j - list.data()));
     }
     stats_.propagations += propagated;
+    assert(queue_head_ == trail_.size());
+    assert(ok || conflict_is_false());
     return ok;
 }
 
+/// Ensures: as propagate_units, with the propagator's clauses integrated and its propagate
+///          called at the fixpoint; false with !okay_ when a clause was empty at level 0.
 template <class P>
 bool solver<P>::propagate() {
     for (;;) {

@@ -18,6 +18,7 @@
 // names the header that implements it. The implementation headers are included at the end.
 #include <algorithm>
 #include <atomic>
+#include <cassert>
 #include <chrono>
 #include <cstdint>
 #include <initializer_list>
@@ -210,6 +211,14 @@ private:
     std::int64_t conflict_budget_end_ = -1;
     result search();
     bool out_of_budget() const;
+
+    // --- invariants, for assert() in debug builds only (invariants.hpp) -------------------------
+#ifndef NDEBUG
+    bool trail_holds() const;             // levels, values and reasons along the trail: O(trail)
+    bool watches_hold() const;            // every clause watched by its first two literals: O(watches + arena)
+    bool conflict_is_false() const;       // every literal of conflict_ is false: O(its size)
+    bool learnt_clause_holds(int backjump, unsigned lbd) const; // what analyze ensures: O(trail)
+#endif
 };
 
 } // namespace hybrid::sat
@@ -223,3 +232,4 @@ private:
 #include "assumptions.hpp"
 #include "enumerate.hpp"
 #include "search.hpp"
+#include "invariants.hpp"
