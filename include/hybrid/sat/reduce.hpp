@@ -7,18 +7,27 @@
 // assignment is never deleted. Binary learnt clauses live in the watch lists and are
 // always kept. The schedule is Glucose's: first after reduce_first conflicts, then at
 // intervals growing by reduce_increment.
+#include <cassert>
+
 #include "solver.hpp"
 
 namespace hybrid::sat {
 
+/// Whether c is the reason of its literal 0, which assign put there (trail_holds).
 template <class P>
 inline bool solver<P>::locked(clause_ref c) const {
     const lit first = arena_.literal(c, 0);
     return values_[first.code] > 0 && vars_[first.variable()].reason == c;
 }
 
+/// Requires: the trail is propagated to a fixpoint (between conflicts, before a decision);
+///           learnts_ lists exactly the learnt arena clauses.
+/// Ensures:  core clauses, used tier-2 clauses and reasons survive; the arena holds no
+///           garbage; every reference (watches, learnts_, reasons) names the same clause as
+///           before; the trail and watch invariants still hold.
 template <class P>
 void solver<P>::reduce() {
+    assert(queue_head_ == trail_.size());
     ++stats_.reductions;
     reduce_candidates_.clear();
     for (clause_ref c : learnts_) {
@@ -43,10 +52,16 @@ void solver<P>::reduce() {
         ++stats_.removed_clauses;
     }
     collect_garbage();
+    assert(arena_.wasted_words() == 0);
+    assert(trail_holds());
+    assert(watches_hold());
     reduce_interval_ += config_.reduce_increment;
     next_reduce_ = static_cast<std::int64_t>(stats_.conflicts) + reduce_interval_;
 }
 
+/// Requires: no clause marked garbage is a reason (locked).
+/// Ensures:  the garbage clauses are gone from the watches, learnts_ and the arena, and the
+///           references to live clauses are forwarded to their new offsets.
 template <class P>
 void solver<P>::collect_garbage() {
     if (arena_.wasted_words() == 0) return;
@@ -56,15 +71,29 @@ void solver<P>::collect_garbage() {
     // Compaction keeps the clause order, so a forwarding table indexed by old offsets
     // is rebuilt only for live headers; it is a flat vector reused across reductions.
     std::vector<clause_ref>& forward = reduce_candidates_;
-    forward.assign(arena_.total_words(), 0);
+#ifndef NDEBUG
+    constexpr clause_ref not_forwarded = ~clause_ref{0};  // a reference to garbage, or to no header
+#else
+    constexpr clause_ref not_forwarded = 0;
+#endif
+    forward.assign(arena_.total_words(), clause_ref{not_forwarded});
     arena_.compact([&](clause_ref from, clause_ref to) { forward[from] = to; });
     for (auto& list : watches_)
         for (watcher& w : list)
-            if (!w.is_binary()) w.clause = forward[w.clause];
-    for (clause_ref& c : learnts_) c = forward[c];
+            if (!w.is_binary()) {
+                w.clause = forward[w.clause];
+                assert(w.clause != not_forwarded);
+            }
+    for (clause_ref& c : learnts_) {
+        c = forward[c];
+        assert(c != not_forwarded);
+    }
     for (lit l : trail_) {
         std::uint32_t& r = vars_[l.variable()].reason;
-        if (r != reason_none && !is_binary_reason(r)) r = forward[r];
+        if (r != reason_none && !is_binary_reason(r)) {
+            r = forward[r];
+            assert(r != not_forwarded);  // a reason was deleted
+        }
     }
     forward.clear();
 }
