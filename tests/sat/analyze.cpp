@@ -25,8 +25,8 @@ TEST_CASE("first UIP: the learnt clause cuts at the dominator closest to the con
     const int level = internals::analyze(s, lbd);
     const auto& learnt = internals::learnt_clause(s);
     REQUIRE(learnt.size() == 2);
-    CHECK(learnt[0] == L(-d));  // asserting literal first
-    CHECK(learnt[1] == L(-e));  // then the literal of the backjump level
+    CHECK(learnt[0] == L(-d)); // asserting literal first
+    CHECK(learnt[1] == L(-e)); // then the literal of the backjump level
     CHECK(level == 1);
     CHECK(lbd == 2);
 }
@@ -73,7 +73,7 @@ TEST_CASE("a decision literal is never minimised away", "[sat][analyze]") {
     auto learnt = internals::learnt_clause(s);
     REQUIRE(learnt.size() == 3);
     CHECK(learnt[0] == L(-a));
-    CHECK(learnt[1] == L(-y));  // the highest level below the conflict level
+    CHECK(learnt[1] == L(-y)); // the highest level below the conflict level
     CHECK(level == 2);
     CHECK(lbd == 3);
 }

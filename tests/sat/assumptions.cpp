@@ -36,7 +36,8 @@ TEST_CASE("random formulas under random assumptions", "[sat][assumptions]") {
         for (int query = 0; query < 5; ++query) {
             std::vector<lit> assumptions;
             const int k = static_cast<int>(rng() % 5);
-            for (int i = 0; i < k; ++i) assumptions.push_back(lit::make(static_cast<var>(rng() % static_cast<unsigned>(n)), rng() & 1));
+            for (int i = 0; i < k; ++i)
+                assumptions.push_back(lit::make(static_cast<var>(rng() % static_cast<unsigned>(n)), rng() & 1));
             clause_list with = f;
             for (lit a : assumptions) with.push_back({a});
             const bool expected = brute_force_sat(with, n);
@@ -46,7 +47,7 @@ TEST_CASE("random formulas under random assumptions", "[sat][assumptions]") {
                 REQUIRE(satisfies(with, s.model()));
                 continue;
             }
-            if (!s.okay()) break;  // unsat without assumptions
+            if (!s.okay()) break; // unsat without assumptions
             const std::vector<lit> failed = s.failed_assumptions();
             for (lit l : failed) REQUIRE(std::find(assumptions.begin(), assumptions.end(), l) != assumptions.end());
             clause_list only = f;

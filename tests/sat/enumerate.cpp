@@ -20,7 +20,7 @@ TEST_CASE("model counts equal brute force, with and without projection", "[sat][
                     projection.push_back(v);
                     mask |= 1u << v;
                 }
-            if (projection.empty()) mask = (1u << n) - 1;  // empty projection means all variables
+            if (projection.empty()) mask = (1u << n) - 1; // empty projection means all variables
         }
         const std::uint64_t expected = brute_force_count(f, n, mask);
         solver<> s;
@@ -67,7 +67,8 @@ TEST_CASE("enumeration under assumptions", "[sat][enumerate]") {
         const std::vector<var> projection{2, 3, 4, 5};
         solver<> s;
         load(s, f, n);
-        const std::uint64_t count = s.enumerate(projection, 0, [](const solver<>&) { return true; }, assumptions);
+        const std::uint64_t count = s.enumerate(
+            projection, 0, [](const solver<>&) { return true; }, assumptions);
         clause_list with = f;
         for (lit a : assumptions) with.push_back({a});
         CHECK(count == brute_force_count(with, n, 0b111100));

@@ -11,7 +11,7 @@ TEST_CASE("the heap pops variables by decreasing activity and follows increases"
     for (int round = 0; round < 50; ++round) {
         const int n = 1 + static_cast<int>(rng() % 200);
         std::vector<double> activity(n);
-        for (var v = 0; v < n; ++v) activity[v] = static_cast<double>(rng() % 1000) + v * 1e-6;  // distinct
+        for (var v = 0; v < n; ++v) activity[v] = static_cast<double>(rng() % 1000) + v * 1e-6; // distinct
         var_heap heap;
         for (var v = 0; v < n; ++v) heap.insert(v, activity);
         REQUIRE(heap.valid(activity));
@@ -31,10 +31,10 @@ TEST_CASE("the heap pops variables by decreasing activity and follows increases"
             last = activity[v];
             REQUIRE_FALSE(heap.contains(v));
             REQUIRE(heap.valid(activity));
-            if (k % 7 == 0) {  // re-insertion, as after backtracking
+            if (k % 7 == 0) { // re-insertion, as after backtracking
                 heap.insert(v, activity);
                 REQUIRE(heap.contains(v));
-                REQUIRE(heap.pop(activity) == v);  // it is again the maximum
+                REQUIRE(heap.pop(activity) == v); // it is again the maximum
             }
         }
         REQUIRE(heap.empty());

@@ -10,7 +10,10 @@
 
 namespace hybrid::sat::detail {
 struct solver_internals {
-    template <class S> static void decide(S& s, lit l) { s.new_decision_level(); s.assign(l, reason_none); }
+    template <class S> static void decide(S& s, lit l) {
+        s.new_decision_level();
+        s.assign(l, reason_none);
+    }
     template <class S> static bool propagate_units(S& s) { return s.propagate_units(); }
     template <class S> static void backtrack(S& s, int level) { s.backtrack(level); }
     template <class S> static int analyze(S& s, unsigned& lbd) { return s.analyze(lbd); }
@@ -88,8 +91,7 @@ inline bool brute_force_sat(const clause_list& f, int n) {
     return false;
 }
 
-template <class S>
-void load(S& s, const clause_list& f, int n) {
+template <class S> void load(S& s, const clause_list& f, int n) {
     s.reserve_vars(n);
     for (const auto& c : f) s.add_clause(std::span<const lit>(c));
 }

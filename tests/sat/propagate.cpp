@@ -40,9 +40,9 @@ bool naive_propagate(const clause_list& f, std::vector<int>& values) {
 TEST_CASE("a chain of implications propagates through binary and long clauses", "[sat][propagate]") {
     solver<> s;
     s.reserve_vars(5);
-    s.add_clause({L(-1), L(2)});          // 1 → 2
-    s.add_clause({L(-2), L(-3), L(4)});   // 2 ∧ 3 → 4
-    s.add_clause({L(-4), L(5)});          // 4 → 5
+    s.add_clause({L(-1), L(2)});        // 1 → 2
+    s.add_clause({L(-2), L(-3), L(4)}); // 2 ∧ 3 → 4
+    s.add_clause({L(-4), L(5)});        // 4 → 5
     internals::decide(s, L(3));
     REQUIRE(internals::propagate_units(s));
     CHECK(s.value(L(4)) == lbool::undef);
@@ -82,7 +82,7 @@ TEST_CASE("watched propagation agrees with naive propagation", "[sat][propagate]
     for (int round = 0; round < 400; ++round) {
         const int n = 12;
         clause_list f = random_formula(rng, n, 30, 2, 5);
-        for (auto& c : f) {  // the naive propagation counts a repeated literal twice
+        for (auto& c : f) { // the naive propagation counts a repeated literal twice
             std::sort(c.begin(), c.end());
             c.erase(std::unique(c.begin(), c.end()), c.end());
         }

@@ -18,7 +18,7 @@ struct at_most_k {
     std::vector<var> vars;
     int k = 1;
     std::mt19937_64 rng{1};
-    std::vector<std::pair<var, int>> assigned;  // observed assignments (variable, level), trail order
+    std::vector<std::pair<var, int>> assigned; // observed assignments (variable, level), trail order
     std::uint64_t explanations = 0, refusals = 0;
 
     using S = solver<at_most_k>;
@@ -38,7 +38,7 @@ struct at_most_k {
         return t;
     }
     void propagate(S& s) {
-        if (rng() % 2 == 0) return;  // lazy: leave it to check_model or a later fixpoint
+        if (rng() % 2 == 0) return; // lazy: leave it to check_model or a later fixpoint
         std::vector<var> t = true_vars(s);
         if (static_cast<int>(t.size()) > k) {
             std::shuffle(t.begin(), t.end(), rng);
@@ -120,7 +120,7 @@ TEST_CASE("a lazy at-most-k theory equals its explicit encoding", "[sat][propaga
             }
         if (projection.empty()) mask = (1u << n) - 1;
         const std::uint64_t expected = brute_force_count(encoded, n, mask);
-        at_most_k counting_theory;  // a fresh theory state for a fresh solver
+        at_most_k counting_theory; // a fresh theory state for a fresh solver
         counting_theory.vars = theory.vars;
         counting_theory.k = theory.k;
         counting_theory.rng.seed(round + 1);
@@ -144,7 +144,7 @@ namespace {
 struct contract_checker {
     using S = solver<contract_checker>;
     int level = 0;
-    std::vector<int> assigned_level;  // per observed variable, -1 when unassigned
+    std::vector<int> assigned_level; // per observed variable, -1 when unassigned
     std::uint64_t assignments = 0, levels = 0, backtracks = 0, propagations = 0, checks = 0;
 
     void notify_new_decision_level(S& s) {
@@ -155,7 +155,7 @@ struct contract_checker {
     void notify_assignment(S& s, lit l) {
         const var v = l.variable();
         REQUIRE(s.value(l) == lbool::true_);
-        REQUIRE(assigned_level[static_cast<std::size_t>(v)] == -1);  // once per assignment
+        REQUIRE(assigned_level[static_cast<std::size_t>(v)] == -1); // once per assignment
         REQUIRE(s.level(v) == s.decision_level());
         REQUIRE(s.decision_level() == level);
         assigned_level[static_cast<std::size_t>(v)] = s.level(v);
@@ -199,11 +199,11 @@ TEST_CASE("the callbacks keep their contract", "[sat][propagator]") {
         checker.assigned_level.assign(n, -1);
         solver<contract_checker> s(checker);
         load(s, f, n);
-        for (var v = 0; v < n; ++v) s.observe(v);  // level-0 values are notified here
+        for (var v = 0; v < n; ++v) s.observe(v); // level-0 values are notified here
         std::vector<lit> assumptions{lit::make(0, rng() & 1), lit::make(1, rng() & 1)};
         const result r = s.solve(round % 2 ? std::span<const lit>(assumptions) : std::span<const lit>());
         REQUIRE(r != result::unknown);
-        CHECK(checker.level == 0);  // the solve ended with a backtrack to 0
+        CHECK(checker.level == 0); // the solve ended with a backtrack to 0
         if (r == result::sat) CHECK(checker.checks >= 1);
         totals.levels += checker.levels;
         totals.backtracks += checker.backtracks;

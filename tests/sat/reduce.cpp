@@ -11,7 +11,7 @@ TEST_CASE("reduce keeps core clauses and reasons, halves the local tier", "[sat]
     const int n = 120;
     s.reserve_vars(n);
     std::vector<clause_ref> core, local;
-    for (int i = 0; i < 30; ++i) {  // on disjoint variables, so that one clause alone can be made a reason
+    for (int i = 0; i < 30; ++i) { // on disjoint variables, so that one clause alone can be made a reason
         std::vector<lit> c;
         for (int k = 0; k < 4; ++k) c.push_back(lit::make(static_cast<var>(4 * i + k), k & 1));
         const unsigned lbd = i < 5 ? 2 : 10;
@@ -23,8 +23,9 @@ TEST_CASE("reduce keeps core clauses and reasons, halves the local tier", "[sat]
     // literals false makes it unit, and propagation makes its first literal true through it.
     const clause_ref reason = local.front();
     const lit implied = internals::arena(s).literal(reason, 0);
-    std::vector<lit> others;  // read before propagation reorders the clause
-    for (std::uint32_t k = 1; k < internals::arena(s).size(reason); ++k) others.push_back(internals::arena(s).literal(reason, k));
+    std::vector<lit> others; // read before propagation reorders the clause
+    for (std::uint32_t k = 1; k < internals::arena(s).size(reason); ++k)
+        others.push_back(internals::arena(s).literal(reason, k));
     for (lit other : others) {
         internals::decide(s, ~other);
         REQUIRE(internals::propagate_units(s));
@@ -34,7 +35,7 @@ TEST_CASE("reduce keeps core clauses and reasons, halves the local tier", "[sat]
     const std::size_t before = internals::learnts(s).size();
     internals::reduce(s);
     const auto& after = internals::learnts(s);
-    CHECK(after.size() == before - local.size() / 2 + 1);  // the locked one is spared
+    CHECK(after.size() == before - local.size() / 2 + 1); // the locked one is spared
     CHECK(s.stats().removed_clauses == local.size() / 2 - 1);
     // The reason was forwarded by the compaction and still names the implied literal.
     const std::uint32_t forwarded = internals::reason(s, implied.variable());

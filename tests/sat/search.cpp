@@ -100,10 +100,10 @@ TEST_CASE("clauses added between solves", "[sat][search]") {
 TEST_CASE("add_clause accepts duplicates, tautologies, and literals fixed at level 0", "[sat][search]") {
     solver<> s;
     CHECK(s.add_clause({L(1), L(1), L(-2), L(1)}));
-    CHECK(s.add_clause({L(3), L(-3)}));  // tautology: nothing added
+    CHECK(s.add_clause({L(3), L(-3)})); // tautology: nothing added
     CHECK(s.num_clauses() == 1);
     CHECK(s.add_clause({L(2)}));
-    CHECK(s.add_clause({L(-1), L(-2), L(4)}));  // ¬2 is false at level 0: becomes ¬1 ∨ 4
+    CHECK(s.add_clause({L(-1), L(-2), L(4)})); // ¬2 is false at level 0: becomes ¬1 ∨ 4
     CHECK(s.solve() == result::sat);
     CHECK(s.model_value(L(1)) == lbool::true_);
     CHECK(s.model_value(L(4)) == lbool::true_);

@@ -16,7 +16,8 @@ struct run_result {
 run_result run(const std::string& arguments) {
     const auto dir = std::filesystem::temp_directory_path();
     const auto out = dir / "hybrid-sat-test.out", err = dir / "hybrid-sat-test.err";
-    const std::string command = std::string(HYBRID_SAT_TOOL) + " " + arguments + " >" + out.string() + " 2>" + err.string();
+    const std::string command =
+        std::string(HYBRID_SAT_TOOL) + " " + arguments + " >" + out.string() + " 2>" + err.string();
     const int status = std::system(command.c_str());
     auto slurp = [](const std::filesystem::path& p) {
         std::ifstream in(p);

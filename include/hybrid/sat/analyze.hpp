@@ -9,10 +9,8 @@
 
 namespace hybrid::sat {
 
-template <class P>
-template <class Literals>
-unsigned solver<P>::compute_lbd(const Literals& literals, std::size_t n) {
-    if (++lbd_stamp_ == 0) {  // wrapped: forget every old stamp
+template <class P> template <class Literals> unsigned solver<P>::compute_lbd(const Literals& literals, std::size_t n) {
+    if (++lbd_stamp_ == 0) { // wrapped: forget every old stamp
         std::fill(level_stamp_.begin(), level_stamp_.end(), 0);
         lbd_stamp_ = 1;
     }
@@ -37,16 +35,15 @@ unsigned solver<P>::compute_lbd(const Literals& literals, std::size_t n) {
 ///           only literal of the conflict level; out[1], if any, has the highest level of
 ///           the rest, which is the returned backjump level (0 for a unit); lbd is the
 ///           number of distinct levels in the clause; seen_ is clear again.
-template <class P>
-int solver<P>::analyze(unsigned& lbd) {
+template <class P> int solver<P>::analyze(unsigned& lbd) {
     assert(decision_level() > 0);
     assert(conflict_is_false());
     assert(trail_holds());
     std::vector<lit>& out = learnt_clause_;
     out.clear();
-    out.push_back(no_lit);  // room for the asserting literal
+    out.push_back(no_lit); // room for the asserting literal
     const int current = decision_level();
-    int path = 0;           // literals of the current level still to resolve
+    int path = 0; // literals of the current level still to resolve
     std::size_t index = trail_.size();
     lit p = no_lit;
     std::uint32_t reason = conflict_;
@@ -63,7 +60,7 @@ int solver<P>::analyze(unsigned& lbd) {
     };
 
     for (;;) {
-        assert(reason != reason_none);  // every literal resolved before the UIP is implied
+        assert(reason != reason_none); // every literal resolved before the UIP is implied
         if (is_binary_reason(reason)) {
             if (p == no_lit) {
                 visit(conflict_binary_[0]);
@@ -90,7 +87,7 @@ int solver<P>::analyze(unsigned& lbd) {
         }
         assert(index > 0);
         do --index;
-        while (!seen_[trail_[index].variable()]);  // stops: the conflict level has a seen literal left
+        while (!seen_[trail_[index].variable()]); // stops: the conflict level has a seen literal left
         p = trail_[index];
         seen_[p.variable()] = 0;
         if (--path == 0) break;
@@ -104,7 +101,8 @@ int solver<P>::analyze(unsigned& lbd) {
     for (std::size_t i = 1; i < out.size(); ++i) abstract_levels |= abstract_level(out[i].variable());
     std::size_t j = 1;
     for (std::size_t i = 1; i < out.size(); ++i)
-        if (vars_[out[i].variable()].reason == reason_none || !lit_redundant(out[i], abstract_levels)) out[j++] = out[i];
+        if (vars_[out[i].variable()].reason == reason_none || !lit_redundant(out[i], abstract_levels))
+            out[j++] = out[i];
     stats_.minimised_literals += out.size() - j;
     out.resize(j);
     for (lit l : analyze_toclear_) seen_[l.variable()] = 0;
@@ -127,8 +125,7 @@ int solver<P>::analyze(unsigned& lbd) {
 /// Ensures:  true when p is implied by the other literals of the clause (through reasons, or
 ///           level 0); the literals found redundant on the way stay marked in seen_ and are
 ///           listed in analyze_toclear_, and on false the marks of this call are undone.
-template <class P>
-bool solver<P>::lit_redundant(lit p, std::uint32_t abstract_levels) {
+template <class P> bool solver<P>::lit_redundant(lit p, std::uint32_t abstract_levels) {
     assert(vars_[p.variable()].reason != reason_none && seen_[p.variable()]);
     // Depth-first search through the reasons: p is redundant when every path ends in
     // literals of the clause (seen_) or at level 0. A literal whose level does not occur
@@ -171,8 +168,7 @@ bool solver<P>::lit_redundant(lit p, std::uint32_t abstract_levels) {
 ///           the rest false, out[1] at the current level.
 /// Ensures:  the clause is stored (a unit only as the level-0 assignment) and out[0] is true
 ///           with it as reason, so the watch invariant holds.
-template <class P>
-void solver<P>::learn(unsigned lbd) {
+template <class P> void solver<P>::learn(unsigned lbd) {
     const std::vector<lit>& out = learnt_clause_;
     assert(values_[out[0].code] == 0);
     assert(out.size() == 1 ? decision_level() == 0

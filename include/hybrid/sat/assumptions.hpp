@@ -8,8 +8,7 @@
 
 namespace hybrid::sat {
 
-template <class P>
-void solver<P>::analyze_final(lit p) {
+template <class P> void solver<P>::analyze_final(lit p) {
     failed_.clear();
     failed_.push_back(p);
     if (decision_level() == 0) return;

@@ -26,15 +26,15 @@ using clause_ref = std::uint32_t;
 class clause_arena {
 public:
     // Header layout: three words, then the literal codes.
-    static constexpr std::uint32_t size_word = 0;      // number of literals
-    static constexpr std::uint32_t flags_word = 1;     // the flag bits below, and the lbd above them
-    static constexpr std::uint32_t activity_word = 2;  // a float
+    static constexpr std::uint32_t size_word = 0;     // number of literals
+    static constexpr std::uint32_t flags_word = 1;    // the flag bits below, and the lbd above them
+    static constexpr std::uint32_t activity_word = 2; // a float
     static constexpr std::uint32_t header_words = 3;
 
     static constexpr std::uint32_t learnt_bit = 1u << 0;
     static constexpr std::uint32_t garbage_bit = 1u << 1;
-    static constexpr std::uint32_t used_bit = 1u << 2;  // took part in a conflict since the last reduction
-    static constexpr unsigned lbd_shift = 3;            // the lbd is the rest of the flags word
+    static constexpr std::uint32_t used_bit = 1u << 2; // took part in a conflict since the last reduction
+    static constexpr unsigned lbd_shift = 3;           // the lbd is the rest of the flags word
     static constexpr std::uint32_t flag_mask = (1u << lbd_shift) - 1;
     static constexpr unsigned max_lbd = ~0u >> lbd_shift;
     static_assert((learnt_bit | garbage_bit | used_bit) == flag_mask, "the flag bits fill the field below the lbd");
@@ -51,7 +51,7 @@ public:
         assert(literals.size() >= 3);
         assert(lbd <= max_lbd);
         assert(literals.size() <= max_words - header_words);
-        assert(words_.size() <= max_words - header_words - literals.size());  // so the reference is below 2^31
+        assert(words_.size() <= max_words - header_words - literals.size()); // so the reference is below 2^31
         const auto ref = static_cast<clause_ref>(words_.size());
         words_.push_back(static_cast<std::uint32_t>(literals.size()));
         words_.push_back((learnt ? learnt_bit : 0u) | (lbd << lbd_shift));
@@ -126,8 +126,7 @@ public:
     /// each of them; after this, every reference not forwarded is invalid.
     /// Ensures: no clause is garbage; wasted_words() == 0, and the arena shrank by exactly
     ///          the words that were wasted.
-    template <class Forward>
-    void compact(Forward&& forward) {
+    template <class Forward> void compact(Forward&& forward) {
         assert(layout_holds());
 #ifndef NDEBUG
         const std::size_t live_words = words_.size() - wasted_;

@@ -6,8 +6,7 @@
 
 namespace hybrid::sat {
 
-template <class P>
-inline void solver<P>::bump_var(var v) {
+template <class P> inline void solver<P>::bump_var(var v) {
     if ((activity_[v] += var_increment_) > 1e100) {
         for (double& a : activity_) a *= 1e-100;
         var_increment_ *= 1e-100;
@@ -15,8 +14,7 @@ inline void solver<P>::bump_var(var v) {
     if (order_.contains(v)) order_.increased(v, activity_);
 }
 
-template <class P>
-inline void solver<P>::bump_clause(clause_ref c) {
+template <class P> inline void solver<P>::bump_clause(clause_ref c) {
     const float a = arena_.activity(c) + static_cast<float>(clause_increment_);
     arena_.set_activity(c, a);
     if (a > 1e20f) {
@@ -25,14 +23,12 @@ inline void solver<P>::bump_clause(clause_ref c) {
     }
 }
 
-template <class P>
-inline void solver<P>::decay_activities() {
+template <class P> inline void solver<P>::decay_activities() {
     var_increment_ /= config_.var_decay;
     clause_increment_ /= config_.clause_decay;
 }
 
-template <class P>
-lit solver<P>::pick_branch() {
+template <class P> lit solver<P>::pick_branch() {
     while (!order_.empty()) {
         const var v = order_.pop(activity_);
         if (values_[lit::positive(v).code] == 0) return lit::make(v, phase_[v]);

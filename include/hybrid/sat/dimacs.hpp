@@ -48,7 +48,8 @@ public:
                 if (v >= (std::int64_t{1} << 30)) fail("too many variables: " + std::to_string(v));
                 skip_blanks();
                 if (in_.peek() != '\n' && in_.peek() != std::char_traits<char>::eof())
-                    fail("unexpected text after the header 'p cnf " + std::to_string(v) + " " + std::to_string(n) + "'");
+                    fail("unexpected text after the header 'p cnf " + std::to_string(v) + " " + std::to_string(n) +
+                         "'");
                 result.num_vars = static_cast<var>(v);
                 declared_clauses = n;
             } else if (c == '-' || (c >= '0' && c <= '9')) {
@@ -63,16 +64,19 @@ public:
                     continue;
                 }
                 if (x > result.num_vars || -x > result.num_vars)
-                    fail("literal " + std::to_string(x) + " exceeds the " + std::to_string(result.num_vars) + " declared variables");
+                    fail("literal " + std::to_string(x) + " exceeds the " + std::to_string(result.num_vars) +
+                         " declared variables");
                 clause.push_back(lit::from_dimacs(static_cast<int>(x)));
             } else {
                 fail("unexpected '" + word() + "'");
             }
         }
         if (declared_clauses < 0) fail("missing header 'p cnf <variables> <clauses>'");
-        if (!clause.empty()) fail("the last clause (from line " + std::to_string(clause_line) + ") has no terminating 0");
+        if (!clause.empty())
+            fail("the last clause (from line " + std::to_string(clause_line) + ") has no terminating 0");
         if (static_cast<std::int64_t>(result.clauses.size()) < declared_clauses)
-            fail(std::to_string(result.clauses.size()) + " clauses, fewer than the " + std::to_string(declared_clauses) + " declared");
+            fail(std::to_string(result.clauses.size()) + " clauses, fewer than the " +
+                 std::to_string(declared_clauses) + " declared");
         return result;
     }
 
@@ -81,7 +85,8 @@ private:
         throw input_error(std::string(source_) + ":" + std::to_string(line_) + ": " + what);
     }
     void skip_space() {
-        for (int c = in_.peek(); c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v'; c = in_.peek()) {
+        for (int c = in_.peek(); c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f' || c == '\v';
+             c = in_.peek()) {
             if (c == '\n') ++line_;
             in_.get();
         }
@@ -95,7 +100,8 @@ private:
     std::string word() {
         skip_blanks();
         std::string w;
-        for (int c = in_.peek(); c != std::char_traits<char>::eof() && c != ' ' && c != '\t' && c != '\r' && c != '\n'; c = in_.peek()) {
+        for (int c = in_.peek(); c != std::char_traits<char>::eof() && c != ' ' && c != '\t' && c != '\r' && c != '\n';
+             c = in_.peek()) {
             w.push_back(static_cast<char>(in_.get()));
             if (w.size() > 40) break;
         }
@@ -110,7 +116,8 @@ private:
             negative = true;
             ++i;
         }
-        if (i == w.size()) fail(w.empty() ? std::string("expected ") + what : "expected " + std::string(what) + ", found '" + w + "'");
+        if (i == w.size())
+            fail(w.empty() ? std::string("expected ") + what : "expected " + std::string(what) + ", found '" + w + "'");
         std::int64_t x = 0;
         for (; i < w.size(); ++i) {
             if (w[i] < '0' || w[i] > '9') fail("expected " + std::string(what) + ", found '" + w + "'");
@@ -146,8 +153,7 @@ inline void write_dimacs(std::ostream& out, const cnf& formula) {
 
 /// Adds every clause of a CNF to a solver (any type with reserve_vars and add_clause);
 /// false when the formula is found unsat on the way.
-template <class Solver>
-bool load(Solver& s, const cnf& formula) {
+template <class Solver> bool load(Solver& s, const cnf& formula) {
     s.reserve_vars(formula.num_vars);
     bool ok = true;
     for (const auto& clause : formula.clauses) ok = s.add_clause(std::span<const lit>(clause)) && ok;

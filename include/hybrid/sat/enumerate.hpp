@@ -31,8 +31,7 @@ std::uint64_t solver<P>::enumerate(std::span<const var> projection, std::uint64_
     return found;
 }
 
-template <class P>
-std::uint64_t solver<P>::count_models(std::span<const var> projection, std::uint64_t limit) {
+template <class P> std::uint64_t solver<P>::count_models(std::span<const var> projection, std::uint64_t limit) {
     return enumerate(projection, limit, [](const solver&) { return true; });
 }
 

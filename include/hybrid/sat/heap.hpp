@@ -74,8 +74,8 @@ private:
         position_[v] = i;
     }
 
-    std::vector<var> heap_;      // heap_[0] has the highest activity
-    std::vector<int> position_;  // index of a variable in heap_, -1 when absent
+    std::vector<var> heap_;     // heap_[0] has the highest activity
+    std::vector<int> position_; // index of a variable in heap_, -1 when absent
 };
 
 } // namespace hybrid::sat

@@ -11,8 +11,7 @@
 
 namespace hybrid::sat {
 
-template <class P>
-void solver<P>::observe(var v) {
+template <class P> void solver<P>::observe(var v) {
     if (v >= num_vars()) reserve_vars(v + 1);
     if (observed_[v]) return;
     observed_[v] = 1;
@@ -22,30 +21,26 @@ void solver<P>::observe(var v) {
     }
 }
 
-template <class P>
-void solver<P>::add_clause_during_search(std::span<const lit> literals, clause_kind kind) {
+template <class P> void solver<P>::add_clause_during_search(std::span<const lit> literals, clause_kind kind) {
     for (lit l : literals)
         if (l.variable() >= num_vars()) reserve_vars(l.variable() + 1);
     pending_literals_.insert(pending_literals_.end(), literals.begin(), literals.end());
     pending_clauses_.push_back({pending_literals_.size(), kind});
 }
 
-template <class P>
-bool solver<P>::pending_has_falsified_clause() const {
+template <class P> bool solver<P>::pending_has_falsified_clause() const {
     std::size_t begin = pending_next_ == 0 ? 0 : pending_clauses_[pending_next_ - 1].first;
     for (std::size_t k = pending_next_; k < pending_clauses_.size(); ++k) {
         const std::size_t end = pending_clauses_[k].first;
         bool falsified = true;
-        for (std::size_t i = begin; i < end && falsified; ++i)
-            falsified = values_[pending_literals_[i].code] < 0;
+        for (std::size_t i = begin; i < end && falsified; ++i) falsified = values_[pending_literals_[i].code] < 0;
         if (falsified) return true;
         begin = end;
     }
     return false;
 }
 
-template <class P>
-bool solver<P>::integrate_pending() {
+template <class P> bool solver<P>::integrate_pending() {
     while (pending_next_ < pending_clauses_.size()) {
         const std::size_t begin = pending_next_ == 0 ? 0 : pending_clauses_[pending_next_ - 1].first;
         const auto [end, kind] = pending_clauses_[pending_next_++];
@@ -66,15 +61,14 @@ bool solver<P>::integrate_pending() {
     return true;
 }
 
-template <class P>
-bool solver<P>::integrate(std::vector<lit>& c, clause_kind kind) {
+template <class P> bool solver<P>::integrate(std::vector<lit>& c, clause_kind kind) {
     const bool learnt = kind == clause_kind::learnt;
     if (!normalise_at_root(c)) return true;
     if (c.empty()) {
         okay_ = false;
         return false;
     }
-    if (c.size() == 1) {  // a unit holds at level 0
+    if (c.size() == 1) { // a unit holds at level 0
         backtrack(0);
         assign(c[0], reason_none);
         return true;
@@ -90,11 +84,11 @@ bool solver<P>::integrate(std::vector<lit>& c, clause_kind kind) {
         for (lit l : c) unassigned += values_[l.code] == 0;
         return compute_lbd(c, c.size()) + unassigned;
     };
-    if (values_[c[1].code] >= 0) {  // two non-false literals: watch them
+    if (values_[c[1].code] >= 0) { // two non-false literals: watch them
         attach(c, learnt, learnt ? lbd() : 0);
         return true;
     }
-    const int second = vars_[c[1].variable()].level;  // c[1..] are all false
+    const int second = vars_[c[1].variable()].level; // c[1..] are all false
     const std::int8_t first_value = values_[c[0].code];
     if (first_value > 0 && vars_[c[0].variable()].level <= second) {
         attach(c, learnt, learnt ? lbd() : 0);

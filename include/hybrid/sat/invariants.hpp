@@ -27,8 +27,7 @@
 
 namespace hybrid::sat {
 
-template <class P>
-bool solver<P>::trail_holds() const {
+template <class P> bool solver<P>::trail_holds() const {
     assert(queue_head_ <= trail_.size());
     assert(trail_.size() <= vars_.size());
     for (std::size_t k = 0; k < trail_limits_.size(); ++k) {
@@ -37,13 +36,14 @@ bool solver<P>::trail_holds() const {
     }
     int level = 0;
     for (std::size_t i = 0; i < trail_.size(); ++i) {
-        while (level < decision_level() && static_cast<std::size_t>(trail_limits_[static_cast<std::size_t>(level)]) <= i)
+        while (level < decision_level() &&
+               static_cast<std::size_t>(trail_limits_[static_cast<std::size_t>(level)]) <= i)
             ++level;
         const lit l = trail_[i];
         const var v = l.variable();
         assert(values_[l.code] == 1 && values_[l.code ^ 1u] == -1);
         assert(vars_[v].level == level);
-        assert(!seen_[v]);  // marks live only inside an analysis
+        assert(!seen_[v]); // marks live only inside an analysis
         const std::uint32_t reason = vars_[v].reason;
         if (reason == reason_none) {
             assert(level == 0 || i == static_cast<std::size_t>(trail_limits_[static_cast<std::size_t>(level - 1)]));
@@ -62,8 +62,7 @@ bool solver<P>::trail_holds() const {
     return true;
 }
 
-template <class P>
-bool solver<P>::watches_hold() const {
+template <class P> bool solver<P>::watches_hold() const {
     assert(arena_.layout_holds());
     // A false watched literal is allowed only once its falsity has been propagated.
     const bool propagated = queue_head_ == trail_.size();
@@ -77,7 +76,8 @@ bool solver<P>::watches_hold() const {
     // Per arena word: bit 2 on a header, bit 0 once watched by literal 0, bit 1 by literal 1.
     constexpr std::uint8_t header = 4;
     std::vector<std::uint8_t> watched(arena_.total_words(), 0);
-    for (std::size_t c = 0; c < arena_.total_words(); c += clause_arena::header_words + arena_.size(static_cast<clause_ref>(c)))
+    for (std::size_t c = 0; c < arena_.total_words();
+         c += clause_arena::header_words + arena_.size(static_cast<clause_ref>(c)))
         watched[c] = header;
     std::vector<std::pair<std::uint32_t, std::uint32_t>> binaries;
     for (std::uint32_t code = 0; code < watches_.size(); ++code) {
@@ -95,14 +95,15 @@ bool solver<P>::watches_hold() const {
             std::vector<lit> literals;
             for (std::uint32_t k = 0; k < size; ++k) literals.push_back(arena_.literal(c, k));
             const std::uint8_t position = literals[0].code == code ? 1 : literals[1].code == code ? 2 : 0;
-            assert(position != 0);  // watched by one of its first two literals
+            assert(position != 0); // watched by one of its first two literals
             assert(!(watched[c] & position));
             watched[c] |= position;
             assert(std::find(literals.begin(), literals.end(), lit{w.blocker}) != literals.end());
             assert(satisfied_below(lit{code}, literals));
         }
     }
-    for (std::size_t c = 0; c < arena_.total_words(); c += clause_arena::header_words + arena_.size(static_cast<clause_ref>(c)))
+    for (std::size_t c = 0; c < arena_.total_words();
+         c += clause_arena::header_words + arena_.size(static_cast<clause_ref>(c)))
         assert(arena_.garbage(static_cast<clause_ref>(c)) || watched[c] == (header | 3));
     // Each binary clause appears once from each side (a clause added twice, twice from each).
     std::sort(binaries.begin(), binaries.end());
@@ -115,8 +116,7 @@ bool solver<P>::watches_hold() const {
     return true;
 }
 
-template <class P>
-bool solver<P>::conflict_is_false() const {
+template <class P> bool solver<P>::conflict_is_false() const {
     if (is_binary_reason(conflict_)) {
         assert(conflict_ == reason_binary_flag);
         assert(values_[conflict_binary_[0].code] < 0 && values_[conflict_binary_[1].code] < 0);
@@ -127,8 +127,7 @@ bool solver<P>::conflict_is_false() const {
     return true;
 }
 
-template <class P>
-bool solver<P>::learnt_clause_holds(int backjump, unsigned lbd) const {
+template <class P> bool solver<P>::learnt_clause_holds(int backjump, unsigned lbd) const {
     const std::vector<lit>& out = learnt_clause_;
     const int current = decision_level();
     assert(!out.empty());
@@ -139,7 +138,7 @@ bool solver<P>::learnt_clause_holds(int backjump, unsigned lbd) const {
         const var v = out[i].variable();
         assert(values_[out[i].code] < 0);
         assert(vars_[v].level > 0);
-        assert(i == 0 || vars_[v].level < current);  // the first literal is the only one of the conflict level
+        assert(i == 0 || vars_[v].level < current); // the first literal is the only one of the conflict level
         assert(i < 2 || vars_[v].level <= vars_[out[1].variable()].level);
         variables.push_back(v);
         levels.push_back(vars_[v].level);

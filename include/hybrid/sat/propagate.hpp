@@ -16,15 +16,17 @@ namespace hybrid::sat {
 
 // --- construction -----------------------------------------------------------------------------
 
-template <class P>
-void solver<P>::check_propagator_signatures() {
+template <class P> void solver<P>::check_propagator_signatures() {
     if constexpr (!is_plain) {
         static_assert(!detail::names_notify_assignment<P> || hook_assignment,
-                      "the propagator's notify_assignment must be callable as void notify_assignment(hybrid::sat::solver<P>&, hybrid::sat::lit)");
+                      "the propagator's notify_assignment must be callable as void "
+                      "notify_assignment(hybrid::sat::solver<P>&, hybrid::sat::lit)");
         static_assert(!detail::names_notify_new_decision_level<P> || hook_new_level,
-                      "the propagator's notify_new_decision_level must be callable as void notify_new_decision_level(hybrid::sat::solver<P>&)");
+                      "the propagator's notify_new_decision_level must be callable as void "
+                      "notify_new_decision_level(hybrid::sat::solver<P>&)");
         static_assert(!detail::names_notify_backtrack<P> || hook_backtrack,
-                      "the propagator's notify_backtrack must be callable as void notify_backtrack(hybrid::sat::solver<P>&, int new_level)");
+                      "the propagator's notify_backtrack must be callable as void "
+                      "notify_backtrack(hybrid::sat::solver<P>&, int new_level)");
         static_assert(!detail::names_propagate<P> || hook_propagate,
                       "the propagator's propagate must be callable as void propagate(hybrid::sat::solver<P>&)");
         static_assert(!detail::names_check_model<P> || hook_check_model,
@@ -44,10 +46,9 @@ constexpr std::uint64_t mix(std::uint64_t x) {
 }
 } // namespace detail
 
-template <class P>
-var solver<P>::new_var() {
+template <class P> var solver<P>::new_var() {
     const var v = num_vars();
-    assert(v < max_vars);  // literal codes must stay below the binary-reason flag (watch.hpp)
+    assert(v < max_vars); // literal codes must stay below the binary-reason flag (watch.hpp)
     vars_.push_back({0, reason_none});
     values_.push_back(0);
     values_.push_back(0);
@@ -58,30 +59,31 @@ var solver<P>::new_var() {
     phase_.push_back(config_.default_phase ? 0 : 1);
     // A seed breaks the ties of equal activities differently: the initial order is a
     // pseudo-random permutation instead of the index order.
-    activity_.push_back(config_.seed ? static_cast<double>(detail::mix(config_.seed ^ static_cast<std::uint64_t>(v)) >> 11) * 0x1p-53 * 1e-5 : 0.0);
+    activity_.push_back(config_.seed
+                            ? static_cast<double>(detail::mix(config_.seed ^ static_cast<std::uint64_t>(v)) >> 11) *
+                                  0x1p-53 * 1e-5
+                            : 0.0);
     level_stamp_.resize(vars_.size() + 1, 0);
     order_.insert(v, activity_);
     if (trail_.capacity() < vars_.size()) trail_.reserve(std::max<std::size_t>(2 * trail_.capacity(), vars_.size()));
     return v;
 }
 
-template <class P>
-void solver<P>::reserve_vars(var n) {
+template <class P> void solver<P>::reserve_vars(var n) {
     while (num_vars() < n) new_var();
 }
 
-template <class P>
-bool solver<P>::normalise_at_root(std::vector<lit>& literals) const {
+template <class P> bool solver<P>::normalise_at_root(std::vector<lit>& literals) const {
     std::sort(literals.begin(), literals.end());
     std::size_t j = 0;
     for (std::size_t i = 0; i < literals.size(); ++i) {
         const lit l = literals[i];
-        if (j > 0 && literals[j - 1] == l) continue;          // duplicate
-        if (j > 0 && literals[j - 1] == ~l) return false;     // tautology: sorting puts x next to ¬x
+        if (j > 0 && literals[j - 1] == l) continue;      // duplicate
+        if (j > 0 && literals[j - 1] == ~l) return false; // tautology: sorting puts x next to ¬x
         const std::int8_t v = values_[l.code];
         if (v != 0 && vars_[l.variable()].level == 0) {
-            if (v > 0) return false;                          // satisfied for ever
-            continue;                                         // false for ever: drop
+            if (v > 0) return false; // satisfied for ever
+            continue;                // false for ever: drop
         }
         literals[j++] = l;
     }
@@ -89,8 +91,7 @@ bool solver<P>::normalise_at_root(std::vector<lit>& literals) const {
     return true;
 }
 
-template <class P>
-bool solver<P>::add_clause(std::span<const lit> literals) {
+template <class P> bool solver<P>::add_clause(std::span<const lit> literals) {
     if (!okay_) return false;
     backtrack(0);
     add_buffer_.assign(literals.begin(), literals.end());
@@ -110,8 +111,7 @@ bool solver<P>::add_clause(std::span<const lit> literals) {
 ///           watched (the caller keeps the watch invariant).
 /// Ensures:  the clause is watched by literals[0] and literals[1]; the result is the reason
 ///           that implies literals[0] by it.
-template <class P>
-std::uint32_t solver<P>::attach(std::span<const lit> literals, bool learnt, unsigned lbd) {
+template <class P> std::uint32_t solver<P>::attach(std::span<const lit> literals, bool learnt, unsigned lbd) {
     assert(literals.size() >= 2 && literals[0].variable() != literals[1].variable());
     if (!learnt) ++irredundant_clauses_;
     const lit a = literals[0], b = literals[1];
@@ -132,11 +132,10 @@ std::uint32_t solver<P>::attach(std::span<const lit> literals, bool learnt, unsi
 /// Requires: l is unassigned; reason is reason_none, a binary reason whose other literal is
 ///           false, or an arena clause with l at position 0 (and the rest false: trail_holds).
 /// Ensures:  l is true at the current level, last on the trail, not yet propagated.
-template <class P>
-inline void solver<P>::assign(lit l, std::uint32_t reason) {
+template <class P> inline void solver<P>::assign(lit l, std::uint32_t reason) {
     assert(values_[l.code] == 0 && values_[l.code ^ 1u] == 0);
     assert(reason == reason_none || (is_binary_reason(reason) ? values_[binary_reason_literal(reason).code] < 0
-                                                               : arena_.literal(reason, 0) == l));
+                                                              : arena_.literal(reason, 0) == l));
     values_[l.code] = 1;
     values_[l.code ^ 1u] = -1;
     const var v = l.variable();
@@ -148,8 +147,7 @@ inline void solver<P>::assign(lit l, std::uint32_t reason) {
 }
 
 /// Requires: the trail is fully propagated (a decision follows propagation).
-template <class P>
-void solver<P>::new_decision_level() {
+template <class P> void solver<P>::new_decision_level() {
     assert(queue_head_ == trail_.size());
     trail_limits_.push_back(static_cast<int>(trail_.size()));
     if constexpr (hook_new_level) propagator_->notify_new_decision_level(*this);
@@ -159,8 +157,7 @@ void solver<P>::new_decision_level() {
 /// Ensures:  decision_level() == min(level, the old level); the assignments of the levels
 ///           above are undone (saving their phases), their variables are back in the order
 ///           heap, and the whole remaining trail counts as propagated.
-template <class P>
-void solver<P>::backtrack(int level) {
+template <class P> void solver<P>::backtrack(int level) {
     assert(level >= 0);
     if (decision_level() <= level) return;
     const std::size_t limit = static_cast<std::size_t>(trail_limits_[level]);
@@ -188,8 +185,7 @@ void solver<P>::backtrack(int level) {
 ///           literals are all false (conflict_binary_ for a binary one), queue_head_ ==
 ///           trail_.size(), and every watch list is intact. The arena is never reallocated
 ///           here, so the raw words stay valid through the loop.
-template <class P>
-bool solver<P>::propagate_units() {
+template <class P> bool solver<P>::propagate_units() {
     assert(queue_head_ <= trail_.size());
     std::int8_t* const values = values_.data();
     std::uint64_t propagated = 0;
@@ -205,7 +201,7 @@ bool solver<P>::propagate_units() {
         while (i != end) {
             const watcher w = *i++;
             const std::int8_t blocker_value = values[w.blocker];
-            if (blocker_value > 0) {  // satisfied: skip without reading the clause
+            if (blocker_value > 0) { // satisfied: skip without reading the clause
                 *j++ = w;
                 continue;
             }
@@ -229,7 +225,7 @@ bool solver<P>::propagate_units() {
                 literals[0] = literals[1];
                 literals[1] = false_code;
             }
-            assert(literals[1] == false_code);  // a clause is watched by its first two literals
+            assert(literals[1] == false_code); // a clause is watched by its first two literals
             const std::uint32_t first = literals[0];
             if (first != w.blocker && values[first] > 0) {
                 *j++ = {first, w.clause};
@@ -272,8 +268,7 @@ bool solver<P>::propagate_units() {
 
 /// Ensures: as propagate_units, with the propagator's clauses integrated and its propagate
 ///          called at the fixpoint; false with !okay_ when a clause was empty at level 0.
-template <class P>
-bool solver<P>::propagate() {
+template <class P> bool solver<P>::propagate() {
     for (;;) {
         if constexpr (hook_clauses) {
             if (pending_next_ < pending_clauses_.size() && !integrate_pending()) return false;

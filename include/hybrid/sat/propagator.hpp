@@ -63,20 +63,22 @@
 namespace hybrid::sat {
 
 /// A type usable as solver<P>'s propagator: a non-const class type. All callbacks are optional.
-template <class P>
-concept propagator = std::is_class_v<P> && !std::is_const_v<P>;
+template <class P> concept propagator = std::is_class_v<P> && !std::is_const_v<P>;
 
 namespace detail {
-template <class P, class S>
-concept notifies_assignment = !std::is_void_v<P> && requires(P& p, S& s, lit l) { p.notify_assignment(s, l); };
-template <class P, class S>
-concept notifies_new_decision_level = !std::is_void_v<P> && requires(P& p, S& s) { p.notify_new_decision_level(s); };
-template <class P, class S>
-concept notifies_backtrack = !std::is_void_v<P> && requires(P& p, S& s, int level) { p.notify_backtrack(s, level); };
-template <class P, class S>
-concept propagates = !std::is_void_v<P> && requires(P& p, S& s) { p.propagate(s); };
-template <class P, class S>
-concept checks_model = !std::is_void_v<P> && requires(P& p, S& s) { { p.check_model(s) } -> std::convertible_to<bool>; };
+template <class P, class S> concept notifies_assignment = !std::is_void_v<P> && requires(P & p, S& s, lit l) {
+    p.notify_assignment(s, l);
+};
+template <class P, class S> concept notifies_new_decision_level = !std::is_void_v<P> && requires(P & p, S& s) {
+    p.notify_new_decision_level(s);
+};
+template <class P, class S> concept notifies_backtrack = !std::is_void_v<P> && requires(P & p, S& s, int level) {
+    p.notify_backtrack(s, level);
+};
+template <class P, class S> concept propagates = !std::is_void_v<P> && requires(P & p, S& s) { p.propagate(s); };
+template <class P, class S> concept checks_model = !std::is_void_v<P> && requires(P & p, S& s) {
+    { p.check_model(s) } -> std::convertible_to<bool>;
+};
 
 // A member with a callback's name that cannot be called as the contract says is a typo
 // or a wrong signature; the solver rejects it with a static_assert naming the expected form.

@@ -14,8 +14,7 @@
 namespace hybrid::sat {
 
 /// Whether c is the reason of its literal 0, which assign put there (trail_holds).
-template <class P>
-inline bool solver<P>::locked(clause_ref c) const {
+template <class P> inline bool solver<P>::locked(clause_ref c) const {
     const lit first = arena_.literal(c, 0);
     return values_[first.code] > 0 && vars_[first.variable()].reason == c;
 }
@@ -25,15 +24,14 @@ inline bool solver<P>::locked(clause_ref c) const {
 /// Ensures:  core clauses, used tier-2 clauses and reasons survive; the arena holds no
 ///           garbage; every reference (watches, learnts_, reasons) names the same clause as
 ///           before; the trail and watch invariants still hold.
-template <class P>
-void solver<P>::reduce() {
+template <class P> void solver<P>::reduce() {
     assert(queue_head_ == trail_.size());
     ++stats_.reductions;
     reduce_candidates_.clear();
     for (clause_ref c : learnts_) {
         const unsigned lbd = arena_.lbd(c);
         if (lbd <= config_.core_lbd) continue;
-        if (arena_.used(c)) {  // took part in a conflict since the last reduction
+        if (arena_.used(c)) { // took part in a conflict since the last reduction
             arena_.set_used(c, false);
             if (lbd <= config_.tier2_lbd) continue;
         }
@@ -62,8 +60,7 @@ void solver<P>::reduce() {
 /// Requires: no clause marked garbage is a reason (locked).
 /// Ensures:  the garbage clauses are gone from the watches, learnts_ and the arena, and the
 ///           references to live clauses are forwarded to their new offsets.
-template <class P>
-void solver<P>::collect_garbage() {
+template <class P> void solver<P>::collect_garbage() {
     if (arena_.wasted_words() == 0) return;
     for (auto& list : watches_)
         std::erase_if(list, [this](const watcher& w) { return !w.is_binary() && arena_.garbage(w.clause); });
@@ -72,7 +69,7 @@ void solver<P>::collect_garbage() {
     // is rebuilt only for live headers; it is a flat vector reused across reductions.
     std::vector<clause_ref>& forward = reduce_candidates_;
 #ifndef NDEBUG
-    constexpr clause_ref not_forwarded = ~clause_ref{0};  // a reference to garbage, or to no header
+    constexpr clause_ref not_forwarded = ~clause_ref{0}; // a reference to garbage, or to no header
 #else
     constexpr clause_ref not_forwarded = 0;
 #endif
@@ -92,7 +89,7 @@ void solver<P>::collect_garbage() {
         std::uint32_t& r = vars_[l.variable()].reason;
         if (r != reason_none && !is_binary_reason(r)) {
             r = forward[r];
-            assert(r != not_forwarded);  // a reason was deleted
+            assert(r != not_forwarded); // a reason was deleted
         }
     }
     forward.clear();

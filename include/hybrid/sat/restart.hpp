@@ -26,8 +26,7 @@ inline double luby(double y, std::int64_t i) {
     return std::pow(y, static_cast<double>(seq));
 }
 
-template <class P>
-void solver<P>::init_restarts() {
+template <class P> void solver<P>::init_restarts() {
     if (lbd_fast_.target == 0) {
         lbd_fast_.target = 1 / config_.restart_fast_window;
         lbd_slow_.target = 1 / config_.restart_slow_window;
@@ -38,8 +37,7 @@ void solver<P>::init_restarts() {
     luby_limit_ = static_cast<std::int64_t>(luby(2, 0) * config_.luby_unit);
 }
 
-template <class P>
-inline void solver<P>::on_conflict_for_restart(unsigned lbd) {
+template <class P> inline void solver<P>::on_conflict_for_restart(unsigned lbd) {
     ++conflicts_since_restart_;
     if (config_.restarts != restart_policy::glucose) return;
     lbd_fast_.update(lbd);
@@ -48,19 +46,17 @@ inline void solver<P>::on_conflict_for_restart(unsigned lbd) {
     if (config_.restart_blocking && static_cast<std::int64_t>(stats_.conflicts) > config_.blocking_min_conflicts &&
         conflicts_since_restart_ >= static_cast<std::int64_t>(config_.restart_fast_window) &&
         trail > config_.blocking_margin * trail_average_.value)
-        conflicts_since_restart_ = 0;  // postpone: the fast average must refill first
+        conflicts_since_restart_ = 0; // postpone: the fast average must refill first
     trail_average_.update(trail);
 }
 
-template <class P>
-inline bool solver<P>::restart_due() const {
+template <class P> inline bool solver<P>::restart_due() const {
     if (config_.restarts == restart_policy::luby) return conflicts_since_restart_ >= luby_limit_;
     return conflicts_since_restart_ >= static_cast<std::int64_t>(config_.restart_fast_window) &&
            lbd_fast_.value * config_.restart_margin > lbd_slow_.value;
 }
 
-template <class P>
-void solver<P>::restart() {
+template <class P> void solver<P>::restart() {
     backtrack(0);
     ++stats_.restarts;
     conflicts_since_restart_ = 0;

@@ -8,16 +8,15 @@
 
 namespace hybrid::sat {
 
-template <class P>
-inline bool solver<P>::out_of_budget() const {
+template <class P> inline bool solver<P>::out_of_budget() const {
     if (conflict_budget_end_ >= 0 && static_cast<std::int64_t>(stats_.conflicts) >= conflict_budget_end_) return true;
     if (config_.interrupt && config_.interrupt->load(std::memory_order_relaxed)) return true;
-    if (config_.time_limit > 0 && (stats_.conflicts & 31) == 0 && std::chrono::steady_clock::now() >= deadline_) return true;
+    if (config_.time_limit > 0 && (stats_.conflicts & 31) == 0 && std::chrono::steady_clock::now() >= deadline_)
+        return true;
     return false;
 }
 
-template <class P>
-result solver<P>::solve(std::span<const lit> assumptions) {
+template <class P> result solver<P>::solve(std::span<const lit> assumptions) {
     const auto start = std::chrono::steady_clock::now();
     ++stats_.solves;
     model_.clear();
@@ -25,10 +24,11 @@ result solver<P>::solve(std::span<const lit> assumptions) {
     assumptions_.assign(assumptions.begin(), assumptions.end());
     for (lit a : assumptions_)
         if (a.variable() >= num_vars()) reserve_vars(a.variable() + 1);
-    deadline_ = config_.time_limit > 0
-                    ? start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(std::chrono::duration<double>(config_.time_limit))
-                    : std::chrono::steady_clock::time_point::max();
-    conflict_budget_end_ = config_.conflict_limit >= 0 ? static_cast<std::int64_t>(stats_.conflicts) + config_.conflict_limit : -1;
+    deadline_ = config_.time_limit > 0 ? start + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                                     std::chrono::duration<double>(config_.time_limit))
+                                       : std::chrono::steady_clock::time_point::max();
+    conflict_budget_end_ =
+        config_.conflict_limit >= 0 ? static_cast<std::int64_t>(stats_.conflicts) + config_.conflict_limit : -1;
 
     result r = result::unsat;
     if (okay_) {
@@ -48,9 +48,8 @@ result solver<P>::solve(std::span<const lit> assumptions) {
     return r;
 }
 
-template <class P>
-result solver<P>::search() {
-    if constexpr (!hook_clauses) {  // clauses given to add_clause_during_search between solves
+template <class P> result solver<P>::search() {
+    if constexpr (!hook_clauses) { // clauses given to add_clause_during_search between solves
         if (pending_next_ < pending_clauses_.size() && !integrate_pending()) return okay_ = false, result::unsat;
     }
     for (;;) {
@@ -78,7 +77,7 @@ result solver<P>::search() {
             const lit a = assumptions_[static_cast<std::size_t>(decision_level())];
             const std::int8_t x = values_[a.code];
             if (x > 0) {
-                new_decision_level();  // already true: an empty level keeps levels and assumptions aligned
+                new_decision_level(); // already true: an empty level keeps levels and assumptions aligned
             } else if (x < 0) {
                 analyze_final(a);
                 return result::unsat;
@@ -97,8 +96,8 @@ result solver<P>::search() {
                         pending_clauses_.clear();
                         pending_next_ = 0;
                         backtrack(0);
-                        throw std::logic_error(
-                            "hybrid::sat::solver: the propagator's check_model refused a model without adding a clause false under it");
+                        throw std::logic_error("hybrid::sat::solver: the propagator's check_model refused a model "
+                                               "without adding a clause false under it");
                     }
                     if (pending_next_ < pending_clauses_.size()) continue;
                 }

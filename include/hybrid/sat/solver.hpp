@@ -44,8 +44,7 @@ struct solver_internals; // white-box access for the unit tests (tests/sat/inter
 /// reduction; permanent ones never are (they count as irredundant).
 enum class clause_kind { learnt, permanent };
 
-template <class Propagator = void>
-class solver {
+template <class Propagator = void> class solver {
     static_assert(std::is_void_v<Propagator> || propagator<Propagator>,
                   "hybrid::sat::solver<P>: P must be void or a non-const class type (see sat/propagator.hpp)");
 
@@ -60,14 +59,19 @@ public:
     // declaration stays well-formed and the requires-clause alone removes it.)
     solver(config settings = {}) requires std::is_void_v<Propagator> : config_(settings) { init(); }
     explicit solver(propagator_or_tag& p, config settings = {}) requires(!std::is_void_v<Propagator>)
-        : propagator_(&p), config_(settings) { check_propagator_signatures(); init(); }
+        : propagator_(&p), config_(settings) {
+        check_propagator_signatures();
+        init();
+    }
 
     // --- problem specification (propagate.hpp) ------------------------------------------------
-    var new_var();                                         // a fresh variable, the next index
-    void reserve_vars(var n);                              // make sure variables 0..n-1 exist
+    var new_var();            // a fresh variable, the next index
+    void reserve_vars(var n); // make sure variables 0..n-1 exist
     var num_vars() const { return static_cast<var>(vars_.size()); }
-    bool add_clause(std::span<const lit> literals);        // between solves; false once the formula is unsat
-    bool add_clause(std::initializer_list<lit> literals) { return add_clause(std::span<const lit>(literals.begin(), literals.size())); }
+    bool add_clause(std::span<const lit> literals); // between solves; false once the formula is unsat
+    bool add_clause(std::initializer_list<lit> literals) {
+        return add_clause(std::span<const lit>(literals.begin(), literals.size()));
+    }
     std::size_t num_clauses() const { return irredundant_clauses_; } // irredundant clauses (units at level 0 excluded)
 
     // --- solving (search.hpp) -----------------------------------------------------------------
@@ -83,7 +87,7 @@ public:
     config& settings() { return config_; }
 
     // --- for a propagator: valid inside its callbacks and between solves (integrate.hpp) ------
-    void observe(var v);                                   // notify the propagator when v is assigned
+    void observe(var v); // notify the propagator when v is assigned
     lbool value(lit l) const { return to_lbool_value(values_[l.code]); }
     lbool value(var v) const { return value(lit::positive(v)); }
     int level(var v) const { return vars_[v].level; }
@@ -107,105 +111,112 @@ private:
     static constexpr bool hook_check_model = detail::checks_model<Propagator, solver>;
     static constexpr bool hook_clauses = hook_propagate || hook_check_model;
     static void check_propagator_signatures();
-    void init() { reduce_interval_ = config_.reduce_first; next_reduce_ = config_.reduce_first; }
+    void init() {
+        reduce_interval_ = config_.reduce_first;
+        next_reduce_ = config_.reduce_first;
+    }
 
     static lbool to_lbool_value(std::int8_t v) { return v > 0 ? lbool::true_ : v < 0 ? lbool::false_ : lbool::undef; }
     std::int8_t value_code(std::uint32_t code) const { return values_[code]; }
 
     struct var_data {
-        int level;             // decision level of the assignment
-        std::uint32_t reason;  // reason encoding of watch.hpp (none, binary, or a clause_ref)
+        int level;            // decision level of the assignment
+        std::uint32_t reason; // reason encoding of watch.hpp (none, binary, or a clause_ref)
     };
 
     // --- assignment and unit propagation (propagate.hpp) ---------------------------------------
-    std::vector<std::int8_t> values_;   // per literal code: 1 true, -1 false, 0 unassigned
-    std::vector<var_data> vars_;        // per variable: level and reason
-    std::vector<lit> trail_;            // assigned literals in assignment order
-    std::vector<int> trail_limits_;     // trail_ size when each decision level was opened
-    std::size_t queue_head_ = 0;        // trail_[queue_head_..] still to propagate
+    std::vector<std::int8_t> values_; // per literal code: 1 true, -1 false, 0 unassigned
+    std::vector<var_data> vars_;      // per variable: level and reason
+    std::vector<lit> trail_;          // assigned literals in assignment order
+    std::vector<int> trail_limits_;   // trail_ size when each decision level was opened
+    std::size_t queue_head_ = 0;      // trail_[queue_head_..] still to propagate
     void assign(lit l, std::uint32_t reason);
     void new_decision_level();
     void backtrack(int level);
-    bool propagate_units();             // BCP; false on conflict (conflict_ set)
-    bool propagate();                   // BCP + propagator until fixpoint; false on conflict or unsat
+    bool propagate_units(); // BCP; false on conflict (conflict_ set)
+    bool propagate();       // BCP + propagator until fixpoint; false on conflict or unsat
 
     // --- clause storage and watches (clause_arena.hpp, watch.hpp) ------------------------------
-    clause_arena arena_;                         // clauses of size >= 3
-    std::vector<std::vector<watcher>> watches_;  // per literal: clauses watching it
-    std::vector<clause_ref> learnts_;            // learnt arena clauses (for reduce)
-    std::size_t irredundant_clauses_ = 0;        // irredundant clauses of size >= 2
-    std::vector<lit> add_buffer_;                // add_clause: the normalised clause
-    std::uint32_t attach(std::span<const lit> literals, bool learnt, unsigned lbd); // returns the reason for literals[0]
+    clause_arena arena_;                        // clauses of size >= 3
+    std::vector<std::vector<watcher>> watches_; // per literal: clauses watching it
+    std::vector<clause_ref> learnts_;           // learnt arena clauses (for reduce)
+    std::size_t irredundant_clauses_ = 0;       // irredundant clauses of size >= 2
+    std::vector<lit> add_buffer_;               // add_clause: the normalised clause
+    std::uint32_t attach(std::span<const lit> literals, bool learnt,
+                         unsigned lbd);                       // returns the reason for literals[0]
     bool normalise_at_root(std::vector<lit>& literals) const; // sort, dedupe, drop level-0 false; false = satisfied
 
     // --- conflict analysis (analyze.hpp) -------------------------------------------------------
-    std::uint32_t conflict_ = reason_none;       // reason encoding of the conflicting clause
-    lit conflict_binary_[2];                     // its literals when it is binary
-    std::vector<std::uint8_t> seen_;             // per variable: marked during analysis
-    std::vector<lit> learnt_clause_;             // analyze: the clause being learnt
-    std::vector<lit> analyze_stack_;             // lit_redundant: the DFS stack
-    std::vector<lit> analyze_toclear_;           // analyze: literals whose seen_ mark must be cleared
-    std::vector<std::uint32_t> level_stamp_;     // compute_lbd: per level, the stamp of the last visit
-    std::uint32_t lbd_stamp_ = 0;                // compute_lbd: the current stamp
-    int analyze(unsigned& lbd);                  // first UIP; returns the backjump level
+    std::uint32_t conflict_ = reason_none;   // reason encoding of the conflicting clause
+    lit conflict_binary_[2];                 // its literals when it is binary
+    std::vector<std::uint8_t> seen_;         // per variable: marked during analysis
+    std::vector<lit> learnt_clause_;         // analyze: the clause being learnt
+    std::vector<lit> analyze_stack_;         // lit_redundant: the DFS stack
+    std::vector<lit> analyze_toclear_;       // analyze: literals whose seen_ mark must be cleared
+    std::vector<std::uint32_t> level_stamp_; // compute_lbd: per level, the stamp of the last visit
+    std::uint32_t lbd_stamp_ = 0;            // compute_lbd: the current stamp
+    int analyze(unsigned& lbd);              // first UIP; returns the backjump level
     bool lit_redundant(lit p, std::uint32_t abstract_levels);
     std::uint32_t abstract_level(var v) const { return 1u << (vars_[v].level & 31); }
     template <class Literals> unsigned compute_lbd(const Literals& literals, std::size_t n);
-    void learn(unsigned lbd);                    // store learnt_clause_ and assert its first literal
+    void learn(unsigned lbd); // store learnt_clause_ and assert its first literal
 
     // --- decisions (decide.hpp) ----------------------------------------------------------------
-    var_heap order_;                      // unassigned variables by activity
-    std::vector<double> activity_;        // per variable: EVSIDS activity
-    double var_increment_ = 1;            // added to a bumped variable's activity
-    std::vector<std::uint8_t> phase_;     // per variable: 1 = negated (the saved or default phase)
-    double clause_increment_ = 1;         // added to a bumped learnt clause's activity
+    var_heap order_;                  // unassigned variables by activity
+    std::vector<double> activity_;    // per variable: EVSIDS activity
+    double var_increment_ = 1;        // added to a bumped variable's activity
+    std::vector<std::uint8_t> phase_; // per variable: 1 = negated (the saved or default phase)
+    double clause_increment_ = 1;     // added to a bumped learnt clause's activity
     void bump_var(var v);
     void bump_clause(clause_ref c);
     void decay_activities();
     lit pick_branch();
 
     // --- restarts (restart.hpp) ----------------------------------------------------------------
-    struct moving_average {               // exponential moving average with an exact start
+    struct moving_average { // exponential moving average with an exact start
         double value = 0, alpha = 1, target = 0;
-        void update(double x) { value += alpha * (x - value); if (alpha > target) alpha = std::max(target, alpha / (1 + alpha)); }
+        void update(double x) {
+            value += alpha * (x - value);
+            if (alpha > target) alpha = std::max(target, alpha / (1 + alpha));
+        }
     };
     moving_average lbd_fast_, lbd_slow_, trail_average_;
     std::int64_t conflicts_since_restart_ = 0;
-    std::int64_t luby_index_ = 0;         // position in the Luby sequence
-    std::int64_t luby_limit_ = 0;         // conflicts allowed before the next luby restart
+    std::int64_t luby_index_ = 0; // position in the Luby sequence
+    std::int64_t luby_limit_ = 0; // conflicts allowed before the next luby restart
     void init_restarts();
     void on_conflict_for_restart(unsigned lbd);
     bool restart_due() const;
     void restart();
 
     // --- learnt-clause reduction (reduce.hpp) ---------------------------------------------------
-    std::int64_t reduce_interval_ = 0;    // conflicts between reductions
-    std::int64_t next_reduce_ = 0;        // stats_.conflicts value of the next reduction
+    std::int64_t reduce_interval_ = 0; // conflicts between reductions
+    std::int64_t next_reduce_ = 0;     // stats_.conflicts value of the next reduction
     std::vector<clause_ref> reduce_candidates_;
     bool locked(clause_ref c) const;
     void reduce();
     void collect_garbage();
 
     // --- assumptions (assumptions.hpp) ---------------------------------------------------------
-    std::vector<lit> assumptions_;        // of the current solve call
-    std::vector<lit> failed_;             // failed_assumptions()
-    void analyze_final(lit p);            // p is an assumption found false: fill failed_
+    std::vector<lit> assumptions_; // of the current solve call
+    std::vector<lit> failed_;      // failed_assumptions()
+    void analyze_final(lit p);     // p is an assumption found false: fill failed_
 
     // --- the propagator: clauses added during search (integrate.hpp) ---------------------------
     [[no_unique_address]] propagator_pointer propagator_{};
-    std::vector<std::uint8_t> observed_;          // per variable: notify the propagator
-    std::vector<lit> pending_literals_;           // clauses added during search, back to back
+    std::vector<std::uint8_t> observed_;                               // per variable: notify the propagator
+    std::vector<lit> pending_literals_;                                // clauses added during search, back to back
     std::vector<std::pair<std::size_t, clause_kind>> pending_clauses_; // their ends and kinds
-    std::size_t pending_next_ = 0;                // first clause not yet integrated
+    std::size_t pending_next_ = 0;                                     // first clause not yet integrated
     std::vector<lit> integrate_buffer_;
-    bool integrate_pending();                     // false on conflict (conflict_ set) or unsat
+    bool integrate_pending(); // false on conflict (conflict_ set) or unsat
     bool integrate(std::vector<lit>& literals, clause_kind kind);
     bool pending_has_falsified_clause() const;
 
     // --- search and limits (search.hpp) --------------------------------------------------------
     config config_;
     statistics stats_;
-    bool okay_ = true;                    // false once the formula is unsat
+    bool okay_ = true; // false once the formula is unsat
     std::vector<lbool> model_;
     std::chrono::steady_clock::time_point deadline_;
     std::int64_t conflict_budget_end_ = -1;
@@ -214,9 +225,9 @@ private:
 
     // --- invariants, for assert() in debug builds only (invariants.hpp) -------------------------
 #ifndef NDEBUG
-    bool trail_holds() const;             // levels, values and reasons along the trail: O(trail)
-    bool watches_hold() const;            // every clause watched by its first two literals: O(watches + arena)
-    bool conflict_is_false() const;       // every literal of conflict_ is false: O(its size)
+    bool trail_holds() const;       // levels, values and reasons along the trail: O(trail)
+    bool watches_hold() const;      // every clause watched by its first two literals: O(watches + arena)
+    bool conflict_is_false() const; // every literal of conflict_ is false: O(its size)
     bool learnt_clause_holds(int backjump, unsigned lbd) const; // what analyze ensures: O(trail)
 #endif
 };

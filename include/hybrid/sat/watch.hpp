@@ -24,7 +24,8 @@ inline constexpr std::uint32_t reason_binary_flag = 0x80000000u;
 // reason equals reason_none: at most max_vars variables (asserted by new_var).
 static_assert(clause_arena::max_words <= reason_binary_flag, "a clause_ref reason must not look like a binary one");
 inline constexpr var max_vars = (var{1} << 30) - 1;
-static_assert(lit::negative(max_vars - 1).code < reason_binary_flag - 1, "the last literal code must stay below reason_none");
+static_assert(lit::negative(max_vars - 1).code < reason_binary_flag - 1,
+              "the last literal code must stay below reason_none");
 constexpr bool is_binary_reason(std::uint32_t r) { return r != reason_none && (r & reason_binary_flag); }
 constexpr std::uint32_t binary_reason(lit other) {
     assert(other.code < reason_binary_flag - 1);
@@ -35,8 +36,8 @@ constexpr lit binary_reason_literal(std::uint32_t r) { return lit{r & ~reason_bi
 struct watcher {
     static constexpr clause_ref binary = 0xffffffffu; // marks a binary clause
     static_assert(binary >= clause_arena::max_words, "no arena clause has the binary marker as its reference");
-    std::uint32_t blocker;  // code of another literal of the clause (the other one, if binary)
-    clause_ref clause;      // arena reference, or binary
+    std::uint32_t blocker; // code of another literal of the clause (the other one, if binary)
+    clause_ref clause;     // arena reference, or binary
     bool is_binary() const { return clause == binary; }
 };
 
