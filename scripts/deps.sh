@@ -15,6 +15,7 @@ packages=(
   minisat cadical                # reference solvers for the SAT tests and benchmarks
   gnuplot-nox                    # benchmark plots
   clang libclang-rt-14-dev       # second compiler; sanitizer and fuzzer runtimes
+  clang-format-14                # scripts/format.sh (CI checks the formatting)
   doxygen chromium               # API reference; browser test of the plan viewer
 )
 case ${1:-} in

@@ -40,7 +40,8 @@ void print_model(std::ostream& out, const solver<>& s) {
 void print_statistics(std::ostream& out, const statistics& st) {
     const double seconds = st.seconds > 0 ? st.seconds : 1e-9;
     out << "c decisions          " << st.decisions << '\n'
-        << "c propagations       " << st.propagations << "  (" << static_cast<std::uint64_t>(st.propagations / seconds) << "/s)\n"
+        << "c propagations       " << st.propagations << "  (" << static_cast<std::uint64_t>(st.propagations / seconds)
+        << "/s)\n"
         << "c conflicts          " << st.conflicts << '\n'
         << "c restarts           " << st.restarts << '\n'
         << "c learnt clauses     " << st.learnt_clauses << "  (" << st.learnt_literals << " literals, "
@@ -58,10 +59,11 @@ cnf read_formula(const std::string& file) {
 }
 
 int solve(int argc, char** argv) {
-    hybrid::cli::command_line cl("hybrid-sat", "hybrid-sat FILE.cnf [--enumerate N] [--luby] [--timeout S]",
-                                 "Solves a DIMACS CNF (FILE.cnf, or - for standard input) and prints the SAT-competition\n"
-                                 "output: s SATISFIABLE with v ... 0 lines (exit code 10), s UNSATISFIABLE (20) or\n"
-                                 "s UNKNOWN (0). Bad input: a message with the line number, exit code 1.");
+    hybrid::cli::command_line cl(
+        "hybrid-sat", "hybrid-sat FILE.cnf [--enumerate N] [--luby] [--timeout S]",
+        "Solves a DIMACS CNF (FILE.cnf, or - for standard input) and prints the SAT-competition\n"
+        "output: s SATISFIABLE with v ... 0 lines (exit code 10), s UNSATISFIABLE (20) or\n"
+        "s UNKNOWN (0). Bad input: a message with the line number, exit code 1.");
     std::vector<std::string> files;
     std::string enumerate_text, timeout_text;
     bool luby = false;
@@ -81,7 +83,8 @@ int solve(int argc, char** argv) {
     if (!timeout_text.empty()) {
         settings.time_limit = hybrid::cli::number<double>("--timeout", timeout_text, "a non-negative number");
         if (settings.time_limit < 0)
-            throw hybrid::cli::command_line_error("--timeout expects a non-negative number, not '" + timeout_text + "'");
+            throw hybrid::cli::command_line_error("--timeout expects a non-negative number, not '" + timeout_text +
+                                                  "'");
     }
     const cnf formula = read_formula(files.front());
 
@@ -124,4 +127,6 @@ int solve(int argc, char** argv) {
 
 } // namespace
 
-int main(int argc, char** argv) { return hybrid::cli::run_tool("hybrid-sat", [&] { return solve(argc, argv); }); }
+int main(int argc, char** argv) {
+    return hybrid::cli::run_tool("hybrid-sat", [&] { return solve(argc, argv); });
+}

@@ -18,8 +18,7 @@ std::size_t allocations = 0;
 }
 void* operator new(std::size_t n) {
     ++allocations;
-    if (void* p = std::malloc(n ? n : 1))
-        return p;
+    if (void* p = std::malloc(n ? n : 1)) return p;
     throw std::bad_alloc();
 }
 void operator delete(void* p) noexcept { std::free(p); }
@@ -42,8 +41,7 @@ void bench_balance() {
     };
     std::vector<state> states(4096);
     for (auto& s : states) {
-        for (auto& l : s.legs)
-            l = {coord(rng), coord(rng)};
+        for (auto& l : s.legs) l = {coord(rng), coord(rng)};
         s.cm = {coord(rng), coord(rng)};
     }
     for (std::size_t grounded : {std::size_t(4), std::size_t(3)}) {
@@ -52,8 +50,7 @@ void bench_balance() {
         const std::size_t before = allocations;
         const auto start = clock_type::now();
         for (int r = 0; r < rounds; ++r)
-            for (const auto& s : states)
-                passed += legged::balanced(std::span(s.legs.data(), grounded), s.cm);
+            for (const auto& s : states) passed += legged::balanced(std::span(s.legs.data(), grounded), s.cm);
         const double t = seconds_since(start);
         const double calls = double(rounds) * states.size();
         std::printf("L_bal, %zu grounded legs: %.1f ns per call, %.2f heap allocations per call (%zu of %.0f pass)\n",
@@ -71,10 +68,8 @@ void bench_tables(const std::string& path) {
         const auto tables = manipulation::precompute_tables(in);
         best = std::min(best, seconds_since(start));
         pass_rob = pass_pay = 0;
-        for (auto v : tables.rob)
-            pass_rob += v;
-        for (auto v : tables.pay)
-            pass_pay += v;
+        for (auto v : tables.rob) pass_rob += v;
+        for (auto v : tables.pay) pass_pay += v;
     }
     std::printf("precompute_tables(%s): %zu inputs in %.2f ms (best of 20; L_rob passes %zu, L_pay %zu)\n",
                 in.name.c_str(), inputs, best * 1e3, pass_rob, pass_pay);

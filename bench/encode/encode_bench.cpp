@@ -32,7 +32,7 @@ template <class D> void measure(const typename D::instance& in, const std::strin
         double t0 = cpu_ms();
         g = hybrid::model::lower<D>(in);
         double t1 = cpu_ms();
-        buf.num_vars = 0;  // keep the capacity: measure the encoding, not page faults
+        buf.num_vars = 0; // keep the capacity: measure the encoding, not page faults
         buf.literals.clear();
         buf.ends.clear();
         hybrid::encode::encoder enc(g);
@@ -63,8 +63,10 @@ int main(int argc, char** argv) {
             if (e.is_regular_file() && e.path().extension() == ".json") files.push_back(e.path());
         std::sort(files.begin(), files.end());
         for (const auto& f : files) {
-            if (std::string(dir) == "legged") measure<legged::domain>(legged::load_instance(f), f.stem(), reps);
-            else measure<manipulation::domain>(manipulation::load_instance(f), f.stem(), reps);
+            if (std::string(dir) == "legged")
+                measure<legged::domain>(legged::load_instance(f), f.stem(), reps);
+            else
+                measure<manipulation::domain>(manipulation::load_instance(f), f.stem(), reps);
         }
     }
 }

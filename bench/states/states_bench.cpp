@@ -50,12 +50,13 @@ bool compare(const std::string& name, const typename D::instance& in, const std:
     hybrid::solve_options opt{.mode = m, .max_plans = 10000, .timeout = timeout};
     const auto g = hybrid::model::lower<D>(in);
     outcome sat, st;
-    if (!std::getenv("STATES_ONLY")) hybrid::with_planner<D>(choices, [&]<class P>(P*) {
-        P planner(in);
-        auto r = planner.solve(opt);
-        sat.stats = r.stats;
-        for (const auto& p : r.plans) sat.plans.insert(hybrid::canonical(g, p));
-    });
+    if (!std::getenv("STATES_ONLY"))
+        hybrid::with_planner<D>(choices, [&]<class P>(P*) {
+            P planner(in);
+            auto r = planner.solve(opt);
+            sat.stats = r.stats;
+            for (const auto& p : r.plans) sat.plans.insert(hybrid::canonical(g, p));
+        });
     {
         hybrid::search::states::state_engine<D> e(in, g, table_of(choices), opt);
         auto r = e.run(static_cast<int>(in.horizon));
@@ -70,12 +71,15 @@ bool compare(const std::string& name, const typename D::instance& in, const std:
     const bool agree = m == hybrid::mode::all && !capped ? sat.plans == st.plans : sat.plans.size() == st.plans.size();
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
-    std::printf("%-8s %-18s %-5s %9.4f %9.4f %8.1f %6zu %6zu %9llu %8llu %10llu %8.1f %8.1f%s\n", name.c_str(), spec.c_str(),
-                m == hybrid::mode::all ? "all" : "first", sat.seconds, st.seconds,
-                st.seconds > 0 ? sat.seconds / st.seconds : 0.0, sat.plans.size(), st.plans.size(),
-                static_cast<unsigned long long>(st.stats.states), static_cast<unsigned long long>(st.stats.largest_layer),
-                static_cast<unsigned long long>(st.stats.edges), st.stats.search_mb, static_cast<double>(u.ru_maxrss) / 1024.0,
-                !complete ? "  (stopped)" : agree ? "" : "  MISMATCH");
+    std::printf(
+        "%-8s %-18s %-5s %9.4f %9.4f %8.1f %6zu %6zu %9llu %8llu %10llu %8.1f %8.1f%s\n", name.c_str(), spec.c_str(),
+        m == hybrid::mode::all ? "all" : "first", sat.seconds, st.seconds,
+        st.seconds > 0 ? sat.seconds / st.seconds : 0.0, sat.plans.size(), st.plans.size(),
+        static_cast<unsigned long long>(st.stats.states), static_cast<unsigned long long>(st.stats.largest_layer),
+        static_cast<unsigned long long>(st.stats.edges), st.stats.search_mb, static_cast<double>(u.ru_maxrss) / 1024.0,
+        !complete ? "  (stopped)"
+        : agree   ? ""
+                  : "  MISMATCH");
     std::fflush(stdout);
     return !complete || agree;
 }
@@ -96,10 +100,12 @@ int main(int argc, char** argv) {
         std::ifstream f(file);
         const auto domain = nlohmann::json::parse(f).value("domain", "");
         const std::string name = std::filesystem::path(file).stem().string();
-        if (domain == "legged") ok = compare<legged::domain>(name, legged::load_instance(file), spec, m, timeout) && ok;
+        if (domain == "legged")
+            ok = compare<legged::domain>(name, legged::load_instance(file), spec, m, timeout) && ok;
         else if (domain == "manipulation")
             ok = compare<manipulation::domain>(name, manipulation::load_instance(file), spec, m, timeout) && ok;
-        else std::fprintf(stderr, "%s: unknown domain '%s'\n", file.c_str(), domain.c_str());
+        else
+            std::fprintf(stderr, "%s: unknown domain '%s'\n", file.c_str(), domain.c_str());
     }
     return ok ? 0 : 1;
 }

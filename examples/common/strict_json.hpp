@@ -38,8 +38,7 @@ inline std::string element_name(const std::string& parent, std::size_t i) {
 
 /// The JSON type of a value, as in "expected an integer, got string".
 inline std::string type_of(const json& j) {
-    if (j.is_number_float())
-        return "non-integer number " + j.dump();
+    if (j.is_number_float()) return "non-integer number " + j.dump();
     return j.type_name();
 }
 
@@ -52,10 +51,8 @@ public:
             fail(source_, name_.empty() ? "(top level)" : name_, "expected an object, got " + type_of(j));
         for (const auto& [key, value] : j.items()) {
             bool ok = false;
-            for (std::string_view k : known)
-                ok = ok || k == key;
-            if (!ok)
-                fail(source_, field(key), "unknown field");
+            for (std::string_view k : known) ok = ok || k == key;
+            if (!ok) fail(source_, field(key), "unknown field");
         }
     }
 
@@ -67,8 +64,7 @@ public:
 
     const json& required(std::string_view key) const {
         const json* value = optional(key);
-        if (!value)
-            fail(source_, field(key), "missing required field");
+        if (!value) fail(source_, field(key), "missing required field");
         return *value;
     }
 
@@ -82,8 +78,7 @@ private:
 };
 
 inline int to_int(const json& j, const std::string& source, const std::string& field) {
-    if (!j.is_number_integer())
-        fail(source, field, "expected an integer, got " + type_of(j));
+    if (!j.is_number_integer()) fail(source, field, "expected an integer, got " + type_of(j));
     constexpr auto lo = std::numeric_limits<int>::min(), hi = std::numeric_limits<int>::max();
     if (j.is_number_unsigned() ? j.get<std::uint64_t>() > std::uint64_t(hi)
                                : (j.get<std::int64_t>() < lo || j.get<std::int64_t>() > hi))
@@ -92,41 +87,35 @@ inline int to_int(const json& j, const std::string& source, const std::string& f
 }
 
 inline double to_number(const json& j, const std::string& source, const std::string& field) {
-    if (!j.is_number())
-        fail(source, field, "expected a number, got " + type_of(j));
+    if (!j.is_number()) fail(source, field, "expected a number, got " + type_of(j));
     const double v = j.get<double>();
-    if (!std::isfinite(v))
-        fail(source, field, "number " + j.dump() + " is not finite");
+    if (!std::isfinite(v)) fail(source, field, "number " + j.dump() + " is not finite");
     return v;
 }
 
 inline std::string to_string(const json& j, const std::string& source, const std::string& field) {
-    if (!j.is_string())
-        fail(source, field, "expected a string, got " + type_of(j));
+    if (!j.is_string()) fail(source, field, "expected a string, got " + type_of(j));
     return j.get<std::string>();
 }
 
 /// An array; with `size` given, of exactly that many elements.
 inline const json& to_array(const json& j, const std::string& source, const std::string& field,
                             std::size_t size = std::size_t(-1)) {
-    if (!j.is_array())
-        fail(source, field, "expected an array, got " + type_of(j));
+    if (!j.is_array()) fail(source, field, "expected an array, got " + type_of(j));
     if (size != std::size_t(-1) && j.size() != size)
         fail(source, field, "expected " + std::to_string(size) + " elements, got " + std::to_string(j.size()));
     return j;
 }
 
 /// A grid cell `[x, y]` of two integers (bounds are the caller's).
-template <typename Cell>
-Cell to_cell(const json& j, const std::string& source, const std::string& field) {
+template <typename Cell> Cell to_cell(const json& j, const std::string& source, const std::string& field) {
     if (!j.is_array() || j.size() != 2)
         fail(source, field, "expected a cell [x, y], got " + (j.is_array() ? j.dump() : type_of(j)));
     return Cell{to_int(j[0], source, element_name(field, 0)), to_int(j[1], source, element_name(field, 1))};
 }
 
 /// "[x, y]", as cells appear in messages.
-template <typename Cell>
-std::string cell_text(const Cell& c) {
+template <typename Cell> std::string cell_text(const Cell& c) {
     // Appended piecewise: GCC 12 reports a false -Wrestrict for "[" + std::to_string(...).
     std::string text = "[";
     text += std::to_string(c.x);
@@ -148,8 +137,7 @@ inline std::string stem(const std::string& path) {
 /// input_error naming the file (and, for invalid JSON, nlohmann's line and column).
 inline json read_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
-    if (!in)
-        throw hybrid::input_error(path + ": cannot open file");
+    if (!in) throw hybrid::input_error(path + ": cannot open file");
     try {
         return json::parse(in);
     } catch (const json::parse_error& e) {

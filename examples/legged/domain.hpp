@@ -23,9 +23,15 @@ struct grid_cell {
     }
 };
 
-struct leg_at : hybrid::functional_fluent<hybrid::args<leg>, grid_cell> { static constexpr std::string_view name = "leg_at"; };
-struct grounded : hybrid::boolean_fluent<hybrid::args<leg>> { static constexpr std::string_view name = "ground"; };
-struct cm_at : hybrid::functional_fluent<hybrid::args<>, grid_cell> { static constexpr std::string_view name = "cm_at"; };
+struct leg_at : hybrid::functional_fluent<hybrid::args<leg>, grid_cell> {
+    static constexpr std::string_view name = "leg_at";
+};
+struct grounded : hybrid::boolean_fluent<hybrid::args<leg>> {
+    static constexpr std::string_view name = "ground";
+};
+struct cm_at : hybrid::functional_fluent<hybrid::args<>, grid_cell> {
+    static constexpr std::string_view name = "cm_at";
+};
 
 struct lift : hybrid::action<hybrid::args<leg>> {
     static constexpr std::string_view name = "lift";
@@ -40,7 +46,7 @@ struct place : hybrid::action<hybrid::args<leg, grid_cell>> {
     static bool applicable(const instance& in, int, int c) { return !in.is_blocked(in.cell_at(c)); }
     static void define(auto& a, int l, int c) {
         a.require(!a.template is<grounded>(l));
-        for (int k = 0; k < 4; ++k) a.require(!a.template is<leg_at>(k, c));  // no leg there, l included
+        for (int k = 0; k < 4; ++k) a.require(!a.template is<leg_at>(k, c)); // no leg there, l included
         a.set(a.template is<grounded>(l));
         a.set(a.template is<leg_at>(l, c));
     }
@@ -51,7 +57,7 @@ struct shift : hybrid::action<hybrid::args<grid_cell>> {
     static void define(auto& a, int c) {
         const auto& in = a.instance();
         const cell to = in.cell_at(c);
-        std::vector<hybrid::model::literal> from;  // the CM is on a neighbour of c
+        std::vector<hybrid::model::literal> from; // the CM is on a neighbour of c
         for (int dx = -1; dx <= 1; ++dx)
             for (int dy = -1; dy <= 1; ++dy) {
                 cell n{to.x + dx, to.y + dy};
@@ -66,7 +72,7 @@ struct shift : hybrid::action<hybrid::args<grid_cell>> {
 struct leg_reach {
     static constexpr std::string_view name = "leg";
     using per = leg;
-    static constexpr bool object_independent = true;  // the same geometry for every leg
+    static constexpr bool object_independent = true; // the same geometry for every leg
     static void reads(auto& r, int l) {
         r.template guard<grounded>(true, l);
         r.template read<leg_at>(l);
@@ -81,9 +87,9 @@ struct leg_reach {
 struct balance {
     static constexpr std::string_view name = "bal";
     static void reads(auto& r) {
-        for (int l = 0; l < 4; ++l) r.template read<grounded>(l);                 // inputs 0..3
-        for (int l = 0; l < 4; ++l) r.template read_when<leg_at>(l, l);           // 4..7: only a grounded leg's cell counts
-        r.template read<cm_at>();                                                   // 8
+        for (int l = 0; l < 4; ++l) r.template read<grounded>(l);       // inputs 0..3
+        for (int l = 0; l < 4; ++l) r.template read_when<leg_at>(l, l); // 4..7: only a grounded leg's cell counts
+        r.template read<cm_at>();                                       // 8
     }
     static bool feasible(const instance& in, int, std::span<const int> v) {
         std::array<cell, 4> feet;

@@ -35,8 +35,7 @@ inline instance parse_instance(const nlohmann::json& j, const std::string& sourc
     const std::string grid = std::to_string(in.width) + "x" + std::to_string(in.height) + " grid";
     const auto grid_cell = [&](const json& value, const std::string& field) {
         const cell c = to_cell<cell>(value, source, field);
-        if (!in.inside(c))
-            fail(source, field, "cell " + cell_text(c) + " is outside the " + grid);
+        if (!in.inside(c)) fail(source, field, "cell " + cell_text(c) + " is outside the " + grid);
         return c;
     };
 
@@ -48,8 +47,7 @@ inline instance parse_instance(const nlohmann::json& j, const std::string& sourc
     for (std::size_t i = 0; i < in.legs.size(); ++i) {
         const std::string field = element_name("legs", i);
         in.legs[i] = grid_cell(legs[i], field);
-        if (in.is_blocked(in.legs[i]))
-            fail(source, field, "cell " + cell_text(in.legs[i]) + " is blocked");
+        if (in.is_blocked(in.legs[i])) fail(source, field, "cell " + cell_text(in.legs[i]) + " is blocked");
         for (std::size_t k = 0; k < i; ++k)
             if (in.legs[k] == in.legs[i])
                 fail(source, field, "cell " + cell_text(in.legs[i]) + " already holds legs[" + std::to_string(k) + "]");
@@ -58,20 +56,17 @@ inline instance parse_instance(const nlohmann::json& j, const std::string& sourc
     in.goal = grid_cell(top.required("goal"), "goal");
 
     in.horizon = to_int(top.required("horizon"), source, "horizon");
-    if (in.horizon < 0)
-        fail(source, "horizon", std::to_string(in.horizon) + " is negative");
+    if (in.horizon < 0) fail(source, "horizon", std::to_string(in.horizon) + " is negative");
 
     if (const json* geo = top.optional("geometry")) {
         const object g(*geo, source, "geometry", {"body_height", "leg_length"});
         if (const json* v = g.optional("body_height")) {
             in.geo.body_height = to_number(*v, source, g.field("body_height"));
-            if (in.geo.body_height < 0)
-                fail(source, g.field("body_height"), "must not be negative");
+            if (in.geo.body_height < 0) fail(source, g.field("body_height"), "must not be negative");
         }
         if (const json* v = g.optional("leg_length")) {
             in.geo.leg_length = to_number(*v, source, g.field("leg_length"));
-            if (!(in.geo.leg_length > 0))
-                fail(source, g.field("leg_length"), "must be positive");
+            if (!(in.geo.leg_length > 0)) fail(source, g.field("leg_length"), "must be positive");
         }
     }
 
@@ -89,8 +84,6 @@ inline instance parse_instance(const nlohmann::json& j, const std::string& sourc
 }
 
 /// The instance in the file at `path` (named as given in messages).
-inline instance load_instance(const std::string& path) {
-    return parse_instance(strict_json::read_file(path), path);
-}
+inline instance load_instance(const std::string& path) { return parse_instance(strict_json::read_file(path), path); }
 
 } // namespace legged

@@ -24,8 +24,7 @@ inline std::optional<arm_pose> reach(const instance& in, int r, cell c) {
     const Eigen::Vector3d& s = in.robots[r].shoulder;
     const Eigen::Vector3d p = in.point(c);
     const auto elbow = hybrid::geometry::elbow_up(s, p, in.geo.upper_arm, in.geo.forearm);
-    if (!elbow)
-        return std::nullopt;
+    if (!elbow) return std::nullopt;
     return arm_pose{s, *elbow, p};
 }
 
@@ -41,8 +40,7 @@ inline bool arms_clear(const arm_pose& a, const arm_pose& b, double link_radius)
 }
 
 /// Whether the rod on segment a–b keeps more than rod_radius + radius from `o`'s axis.
-inline bool rod_clear_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double rod_radius,
-                         const obstacle& o) {
+inline bool rod_clear_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b, double rod_radius, const obstacle& o) {
     return hybrid::geometry::segment_distance(a, b, o.p, o.q) > rod_radius + o.radius;
 }
 
@@ -50,8 +48,7 @@ inline bool rod_clear_of(const Eigen::Vector3d& a, const Eigen::Vector3d& b, dou
 /// two arms clear of each other.
 inline bool robots_clear(const instance& in, cell ee0, cell ee1) {
     const auto a = reach(in, 0, ee0);
-    if (!a)
-        return false;
+    if (!a) return false;
     const auto b = reach(in, 1, ee1);
     return b && arms_clear(*a, *b, in.geo.link_radius);
 }
@@ -60,8 +57,7 @@ inline bool robots_clear(const instance& in, cell ee0, cell ee1) {
 inline bool payload_clear(const instance& in, cell a, cell b) {
     const Eigen::Vector3d pa = in.point(a), pb = in.point(b);
     for (const obstacle& o : in.obstacles)
-        if (!rod_clear_of(pa, pb, in.geo.rod_radius, o))
-            return false;
+        if (!rod_clear_of(pa, pb, in.geo.rod_radius, o)) return false;
     return true;
 }
 
@@ -94,8 +90,7 @@ inline check_tables precompute_tables(const instance& in) {
             t.rob[at] = arm0[i] && arm1[k] && arms_clear(*arm0[i], *arm1[k], in.geo.link_radius);
             bool clear = true;
             for (const obstacle& o : in.obstacles)
-                if (!(clear = rod_clear_of(points[i], points[k], in.geo.rod_radius, o)))
-                    break;
+                if (!(clear = rod_clear_of(points[i], points[k], in.geo.rod_radius, o))) break;
             t.pay[at] = clear;
         }
     return t;

@@ -40,9 +40,15 @@ inline bool rod_fits(const instance& in, int o, cell c) {
     return in.inside(c) && in.inside(b) && !in.is_blocked(c) && !in.is_blocked(b);
 }
 
-struct ee_at : hybrid::functional_fluent<hybrid::args<robot_id>, grid_cell> { static constexpr std::string_view name = "ee"; };
-struct holding : hybrid::boolean_fluent<hybrid::args<robot_id, rod_id>> { static constexpr std::string_view name = "holding"; };
-struct rod_at : hybrid::functional_fluent<hybrid::args<rod_id>, grid_cell> { static constexpr std::string_view name = "rod_at"; };
+struct ee_at : hybrid::functional_fluent<hybrid::args<robot_id>, grid_cell> {
+    static constexpr std::string_view name = "ee";
+};
+struct holding : hybrid::boolean_fluent<hybrid::args<robot_id, rod_id>> {
+    static constexpr std::string_view name = "holding";
+};
+struct rod_at : hybrid::functional_fluent<hybrid::args<rod_id>, grid_cell> {
+    static constexpr std::string_view name = "rod_at";
+};
 
 struct move : hybrid::action<hybrid::args<robot_id, direction>> {
     static constexpr std::string_view name = "move";
@@ -50,18 +56,22 @@ struct move : hybrid::action<hybrid::args<robot_id, direction>> {
         const auto& in = a.instance();
         for (int i = 0; i < in.cells(); ++i) {
             cell to = step(in.cell_at(i), d);
-            if (!in.inside(to) || in.is_blocked(to)) a.require(!a.template is<ee_at>(r, i));
-            else a.set_when({a.template is<ee_at>(r, i)}, a.template is<ee_at>(r, in.index(to)));
+            if (!in.inside(to) || in.is_blocked(to))
+                a.require(!a.template is<ee_at>(r, i));
+            else
+                a.set_when({a.template is<ee_at>(r, i)}, a.template is<ee_at>(r, in.index(to)));
         }
-        for (int o = 0; o < rod_id::count(in); ++o) {  // a held rod moves with both robots
+        for (int o = 0; o < rod_id::count(in); ++o) { // a held rod moves with both robots
             auto held = a.template is<holding>(r, o);
             a.require_when({held}, a.template is<holding>(1 - r, o));
             a.require_when({held}, a.template does<move>(1 - r, d));
             for (int i = 0; i < in.cells(); ++i) {
                 if (!rod_fits(in, o, in.cell_at(i))) continue;
                 cell to = step(in.cell_at(i), d);
-                if (!rod_fits(in, o, to)) a.require_any({!held, !a.template is<rod_at>(o, i)});
-                else a.set_when({held, a.template is<rod_at>(o, i)}, a.template is<rod_at>(o, in.index(to)));
+                if (!rod_fits(in, o, to))
+                    a.require_any({!held, !a.template is<rod_at>(o, i)});
+                else
+                    a.set_when({held, a.template is<rod_at>(o, i)}, a.template is<rod_at>(o, in.index(to)));
             }
         }
     }
@@ -73,7 +83,7 @@ struct grasp : hybrid::action<hybrid::args<robot_id, rod_id>> {
         const auto& in = a.instance();
         for (int k = 0; k < rod_id::count(in); ++k) a.require(!a.template is<holding>(r, k));
         cell off = offset_of(in.rods[o]);
-        for (int i = 0; i < in.cells(); ++i) {  // the end effector is on one of the rod's cells
+        for (int i = 0; i < in.cells(); ++i) { // the end effector is on one of the rod's cells
             cell c = in.cell_at(i), back{c.x - off.x, c.y - off.y};
             std::vector<hybrid::model::literal> on{!a.template is<ee_at>(r, i)};
             if (rod_fits(in, o, c)) on.push_back(a.template is<rod_at>(o, i));
@@ -119,7 +129,7 @@ struct payload_check {
         return in.inside(b) && payload_clear(in, a, b);
     }
     static std::vector<std::uint8_t> precompute(const instance& in, int o) {
-        auto pairs = precompute_tables(in).pay;  // every (A, B) cell pair: keep this rod's B = A + offset
+        auto pairs = precompute_tables(in).pay; // every (A, B) cell pair: keep this rod's B = A + offset
         std::vector<std::uint8_t> out(in.cells(), 0);
         cell off = offset_of(in.rods[o]);
         for (int i = 0; i < in.cells(); ++i) {
@@ -161,7 +171,7 @@ struct domain {
         for (int o = 0; o < rods; ++o)
             for (int i = 0; i < in.cells(); ++i)
                 if (!rod_fits(in, o, in.cell_at(i))) s.never({s.template is<rod_at>(o, i)});
-        for (int o = 0; o < rods; ++o)  // rods do not overlap
+        for (int o = 0; o < rods; ++o) // rods do not overlap
             for (int p = o + 1; p < rods; ++p)
                 for (int i = 0; i < in.cells(); ++i)
                     for (int j = 0; j < in.cells(); ++j)
@@ -169,7 +179,7 @@ struct domain {
                             s.never({s.template is<rod_at>(o, i), s.template is<rod_at>(p, j)});
     }
     static void step_rules(auto& s) {
-        for (int r = 0; r < 2; ++r) {  // at most one action per robot
+        for (int r = 0; r < 2; ++r) { // at most one action per robot
             auto mine = s.template all<move>([r](int rr, int) { return rr == r; });
             for (auto a : s.template all<grasp>([r](int rr, int) { return rr == r; })) mine.push_back(a);
             for (auto a : s.template all<release>([r](int rr) { return rr == r; })) mine.push_back(a);
@@ -177,7 +187,7 @@ struct domain {
         }
         s.at_least_one(s.all_actions());
         const auto& in = s.instance();
-        for (int d = 0; d < 4; ++d)  // the robots never swap cells
+        for (int d = 0; d < 4; ++d) // the robots never swap cells
             for (int i = 0; i < in.cells(); ++i) {
                 cell other = step(in.cell_at(i), d);
                 if (in.inside(other))

@@ -20,9 +20,9 @@ inline constexpr int max_grid_side = 1000;
 /// to the file's stem, `geometry` and each of its fields to the defaults of `geometry`.
 inline instance parse_instance(const nlohmann::json& j, const std::string& source) {
     using namespace strict_json;
-    const object top(j, source, "",
-                     {"domain", "name", "width", "height", "blocked", "robots", "rods", "obstacles", "horizon",
-                      "geometry"});
+    const object top(
+        j, source, "",
+        {"domain", "name", "width", "height", "blocked", "robots", "rods", "obstacles", "horizon", "geometry"});
     instance in;
 
     if (const auto domain = to_string(top.required("domain"), source, "domain"); domain != "manipulation")
@@ -38,21 +38,18 @@ inline instance parse_instance(const nlohmann::json& j, const std::string& sourc
     const std::string grid = std::to_string(in.width) + "x" + std::to_string(in.height) + " grid";
     const auto grid_cell = [&](const json& value, const std::string& field) {
         const cell c = to_cell<cell>(value, source, field);
-        if (!in.inside(c))
-            fail(source, field, "cell " + cell_text(c) + " is outside the " + grid);
+        if (!in.inside(c)) fail(source, field, "cell " + cell_text(c) + " is outside the " + grid);
         return c;
     };
     const auto free_cell = [&](const json& value, const std::string& field) {
         const cell c = grid_cell(value, field);
-        if (in.is_blocked(c))
-            fail(source, field, "cell " + cell_text(c) + " is blocked");
+        if (in.is_blocked(c)) fail(source, field, "cell " + cell_text(c) + " is blocked");
         return c;
     };
     const auto point = [&](const json& value, const std::string& field) {
         to_array(value, source, field, 3);
         Eigen::Vector3d v;
-        for (int i = 0; i < 3; ++i)
-            v[i] = to_number(value[i], source, element_name(field, i));
+        for (int i = 0; i < 3; ++i) v[i] = to_number(value[i], source, element_name(field, i));
         return v;
     };
 
@@ -65,10 +62,10 @@ inline instance parse_instance(const nlohmann::json& j, const std::string& sourc
             double* value;
             bool positive; // else only non-negative
         };
-        for (const length& l : {length{"cell", &in.geo.cell, true}, length{"work_height", &in.geo.work_height, false},
-                                length{"upper_arm", &in.geo.upper_arm, true}, length{"forearm", &in.geo.forearm, true},
-                                length{"link_radius", &in.geo.link_radius, false},
-                                length{"rod_radius", &in.geo.rod_radius, false}})
+        for (const length& l :
+             {length{"cell", &in.geo.cell, true}, length{"work_height", &in.geo.work_height, false},
+              length{"upper_arm", &in.geo.upper_arm, true}, length{"forearm", &in.geo.forearm, true},
+              length{"link_radius", &in.geo.link_radius, false}, length{"rod_radius", &in.geo.rod_radius, false}})
             if (const json* v = g.optional(l.key)) {
                 *l.value = to_number(*v, source, g.field(l.key));
                 if (l.positive ? !(*l.value > 0) : *l.value < 0)
@@ -106,8 +103,8 @@ inline instance parse_instance(const nlohmann::json& j, const std::string& sourc
         if (o.goal[0].x - o.cells[0].x != o.goal[1].x - o.cells[1].x ||
             o.goal[0].y - o.cells[0].y != o.goal[1].y - o.cells[1].y)
             fail(source, r.field("goal"),
-                 "not a translation of cells: " + cell_text(o.goal[0]) + ", " + cell_text(o.goal[1]) +
-                     " is not " + cell_text(o.cells[0]) + ", " + cell_text(o.cells[1]) + " shifted by one offset");
+                 "not a translation of cells: " + cell_text(o.goal[0]) + ", " + cell_text(o.goal[1]) + " is not " +
+                     cell_text(o.cells[0]) + ", " + cell_text(o.cells[1]) + " shifted by one offset");
         for (std::size_t other = 0; other < in.rods.size(); ++other)
             for (const cell& a : o.cells)
                 for (const cell& b : in.rods[other].cells)
@@ -124,14 +121,12 @@ inline instance parse_instance(const nlohmann::json& j, const std::string& sourc
         ob.p = point(o.required("p"), o.field("p"));
         ob.q = point(o.required("q"), o.field("q"));
         ob.radius = to_number(o.required("radius"), source, o.field("radius"));
-        if (ob.radius < 0)
-            fail(source, o.field("radius"), "must not be negative");
+        if (ob.radius < 0) fail(source, o.field("radius"), "must not be negative");
         in.obstacles.push_back(ob);
     }
 
     in.horizon = to_int(top.required("horizon"), source, "horizon");
-    if (in.horizon < 0)
-        fail(source, "horizon", std::to_string(in.horizon) + " is negative");
+    if (in.horizon < 0) fail(source, "horizon", std::to_string(in.horizon) + " is negative");
 
     // The initial state: end effectors at their cells, rods at their cells.
     for (int r = 0; r < 2; ++r)
@@ -153,8 +148,6 @@ inline instance parse_instance(const nlohmann::json& j, const std::string& sourc
 }
 
 /// The instance in the file at `path` (named as given in messages).
-inline instance load_instance(const std::string& path) {
-    return parse_instance(strict_json::read_file(path), path);
-}
+inline instance load_instance(const std::string& path) { return parse_instance(strict_json::read_file(path), path); }
 
 } // namespace manipulation

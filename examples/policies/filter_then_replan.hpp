@@ -15,7 +15,7 @@
 namespace policies {
 
 template <class Check, std::uint64_t Patience = 8> struct FilterThenReplan {
-    using check = Check;  // the check it governs
+    using check = Check; // the check it governs
     static constexpr std::string_view name = "filt-repl";
 
     /// The only hook: a verdict on each candidate (policies.hpp). The engine

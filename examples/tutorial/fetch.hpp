@@ -14,7 +14,7 @@ namespace fetch {
 
 struct instance {
     int width = 4, height = 3;
-    int base = 0, hand = 0, cup = 0, goal = 0;  // cells, index = x * height + y
+    int base = 0, hand = 0, cup = 0, goal = 0; // cells, index = x * height + y
     int horizon = 4;
     double shoulder_height = 0.5, arm_min = 0.3, arm_max = 1.2;
     int cell(int x, int y) const { return x * height + y; }
@@ -37,20 +37,32 @@ inline int step(const instance& in, int c, int d) {
     return x < 0 || y < 0 || x >= in.width || y >= in.height ? -1 : in.cell(x, y);
 }
 
-struct base_at : hybrid::functional_fluent<hybrid::args<>, cell> { static constexpr std::string_view name = "base_at"; };
-struct hand_at : hybrid::functional_fluent<hybrid::args<>, cell> { static constexpr std::string_view name = "hand_at"; };
-struct cup_at : hybrid::functional_fluent<hybrid::args<>, cell> { static constexpr std::string_view name = "cup_at"; };
-struct holding : hybrid::boolean_fluent<hybrid::args<>> { static constexpr std::string_view name = "holding"; };
+struct base_at : hybrid::functional_fluent<hybrid::args<>, cell> {
+    static constexpr std::string_view name = "base_at";
+};
+struct hand_at : hybrid::functional_fluent<hybrid::args<>, cell> {
+    static constexpr std::string_view name = "hand_at";
+};
+struct cup_at : hybrid::functional_fluent<hybrid::args<>, cell> {
+    static constexpr std::string_view name = "cup_at";
+};
+struct holding : hybrid::boolean_fluent<hybrid::args<>> {
+    static constexpr std::string_view name = "holding";
+};
 
 /// Moves a functional fluent one cell in direction d, from wherever it is.
 template <class Fluent> void move_along(auto& a, int d, std::initializer_list<hybrid::model::literal> also = {}) {
     const auto& in = a.instance();
     for (int c = 0; c < cell::count(in); ++c) {
         int to = step(in, c, d);
-        if (to < 0 && also.size() == 0) a.require(!a.template is<Fluent>(c));  // never off the grid
-        else if (to < 0) a.require_when({*also.begin()}, !a.template is<Fluent>(c));  // only when it moves
-        else if (also.size() == 0) a.set_when({a.template is<Fluent>(c)}, a.template is<Fluent>(to));
-        else a.set_when({a.template is<Fluent>(c), *also.begin()}, a.template is<Fluent>(to));
+        if (to < 0 && also.size() == 0)
+            a.require(!a.template is<Fluent>(c)); // never off the grid
+        else if (to < 0)
+            a.require_when({*also.begin()}, !a.template is<Fluent>(c)); // only when it moves
+        else if (also.size() == 0)
+            a.set_when({a.template is<Fluent>(c)}, a.template is<Fluent>(to));
+        else
+            a.set_when({a.template is<Fluent>(c), *also.begin()}, a.template is<Fluent>(to));
     }
 }
 
@@ -62,14 +74,14 @@ struct reach : hybrid::action<hybrid::args<direction>> {
     static constexpr std::string_view name = "reach";
     static void define(auto& a, int d) {
         move_along<hand_at>(a, d);
-        move_along<cup_at>(a, d, {a.template is<holding>()});  // the held cup follows the hand
+        move_along<cup_at>(a, d, {a.template is<holding>()}); // the held cup follows the hand
     }
 };
 struct grasp : hybrid::action<hybrid::args<>> {
     static constexpr std::string_view name = "grasp";
     static void define(auto& a) {
         a.require(!a.template is<holding>());
-        for (int c = 0; c < cell::count(a.instance()); ++c)  // the hand is where the cup is
+        for (int c = 0; c < cell::count(a.instance()); ++c) // the hand is where the cup is
             a.require_when({a.template is<hand_at>(c)}, a.template is<cup_at>(c));
         a.set(a.template is<holding>());
     }
@@ -113,7 +125,7 @@ struct domain {
         g.require(g.template is<cup_at>(g.instance().goal));
         g.require(!g.template is<holding>());
     }
-    static void step_rules(auto& s) {  // one action per step
+    static void step_rules(auto& s) { // one action per step
         s.at_most_one(s.all_actions());
         s.at_least_one(s.all_actions());
     }

@@ -25,17 +25,17 @@ namespace hybrid {
 
 /// A ground check that fails on S0, with the values it read there.
 struct initial_check_failure {
-    std::string check;                ///< the check type's name
-    int object = 0;                   ///< the object it is split on (0 when not split)
-    std::vector<std::string> inputs;  ///< each input as the atom it reads: "at()=1", "on(0)", "!on(2)"
-    std::vector<int> values;          ///< what feasible() was given
+    std::string check;               ///< the check type's name
+    int object = 0;                  ///< the object it is split on (0 when not split)
+    std::vector<std::string> inputs; ///< each input as the atom it reads: "at()=1", "on(0)", "!on(2)"
+    std::vector<int> values;         ///< what feasible() was given
 };
 
 struct no_plan_reason {
     int makespan = 0;
     /// S0 breaks an invariant or a functional fluent's exactly-one (then nothing else matters).
     std::optional<std::string> invalid_initial_state;
-    std::vector<initial_check_failure> initial_failures;  ///< every check that fails on S0
+    std::vector<initial_check_failure> initial_failures; ///< every check that fails on S0
     /// Whether the problem without checks has a plan at the makespan; nullopt when
     /// the time limit or an interrupt stopped that search.
     std::optional<bool> relaxed_has_plan;
@@ -43,7 +43,7 @@ struct no_plan_reason {
     int searched_up_to = -1;
     /// The smallest makespan in 0..searched_up_to with a feasible plan, if any.
     std::optional<int> smallest_makespan;
-    bool smallest_timed_out = false;  ///< the time limit stopped that search
+    bool smallest_timed_out = false; ///< the time limit stopped that search
 };
 
 namespace detail {
@@ -94,8 +94,10 @@ no_plan_reason diagnose(const typename D::instance& in, const model::ground_prob
     search.incremental_max = -1;
     search.makespan = makespan;
     const auto relaxed = planner<D>(in).solve(search);
-    if (relaxed.stats.plans > 0) r.relaxed_has_plan = true;
-    else if (!relaxed.stats.timed_out && !(opt.interrupt && opt.interrupt->load())) r.relaxed_has_plan = false;
+    if (relaxed.stats.plans > 0)
+        r.relaxed_has_plan = true;
+    else if (!relaxed.stats.timed_out && !(opt.interrupt && opt.interrupt->load()))
+        r.relaxed_has_plan = false;
 
     if (smallest_up_to >= 0) {
         r.searched_up_to = smallest_up_to;
@@ -117,13 +119,19 @@ inline std::string describe(const no_plan_reason& r) {
         for (const auto& i : f.inputs) out << ' ' << i;
         out << ": no plan at any makespan\n";
     }
-    if (!r.relaxed_has_plan) out << "the problem without checks: not decided at makespan " << r.makespan << " (stopped)\n";
-    else if (*r.relaxed_has_plan) out << "the problem without checks has a plan at makespan " << r.makespan << '\n';
-    else out << "the problem without checks has no plan at makespan " << r.makespan << '\n';
+    if (!r.relaxed_has_plan)
+        out << "the problem without checks: not decided at makespan " << r.makespan << " (stopped)\n";
+    else if (*r.relaxed_has_plan)
+        out << "the problem without checks has a plan at makespan " << r.makespan << '\n';
+    else
+        out << "the problem without checks has no plan at makespan " << r.makespan << '\n';
     if (r.searched_up_to >= 0) {
-        if (r.smallest_makespan) out << "the smallest makespan with a feasible plan is " << *r.smallest_makespan << '\n';
-        else if (r.smallest_timed_out) out << "no feasible plan found up to makespan " << r.searched_up_to << " (stopped)\n";
-        else out << "no feasible plan at any makespan up to " << r.searched_up_to << '\n';
+        if (r.smallest_makespan)
+            out << "the smallest makespan with a feasible plan is " << *r.smallest_makespan << '\n';
+        else if (r.smallest_timed_out)
+            out << "no feasible plan found up to makespan " << r.searched_up_to << " (stopped)\n";
+        else
+            out << "no feasible plan at any makespan up to " << r.searched_up_to << '\n';
     }
     return out.str();
 }

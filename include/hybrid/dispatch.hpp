@@ -54,7 +54,7 @@ template <class D, class... Chosen> struct dispatcher<D, list<>, list<Chosen...>
         } else {
             // A composition the rules refuse never runs (not even as a planner that checks nothing).
             throw usage_error("all Replan checks of one planner must use the same mode (repl, repl-inc or repl-batch)");
-            return f(static_cast<planner<D>*>(nullptr));  // the result type of the others
+            return f(static_cast<planner<D>*>(nullptr)); // the result type of the others
         }
     }
 };
@@ -62,7 +62,8 @@ template <class D, class C, class... Rest, class Chosen> struct dispatcher<D, li
     template <class Choices, class F> static auto run(const Choices& choices, std::size_t k, F& f) {
         return pick(choices, k, f, std::make_index_sequence<strategy::catalogue_size>{});
     }
-    template <std::size_t I> using next = dispatcher<D, list<Rest...>, typename append<Chosen, at_t<strategy::catalogue<C>, I>>::type>;
+    template <std::size_t I>
+    using next = dispatcher<D, list<Rest...>, typename append<Chosen, at_t<strategy::catalogue<C>, I>>::type>;
     template <class Choices, class F, std::size_t... I>
     static auto pick(const Choices& choices, std::size_t k, F& f, std::index_sequence<I...>) {
         using result = decltype(next<0>::run(choices, k + 1, f));
@@ -119,7 +120,8 @@ private:
 
 /// The planner that the choices (one per check of D, e.g. from parse_strategy_spec) name.
 template <class D>
-std::unique_ptr<any_planner<D>> make_planner(const typename D::instance& in, const std::vector<strategy_choice>& choices) {
+std::unique_ptr<any_planner<D>> make_planner(const typename D::instance& in,
+                                             const std::vector<strategy_choice>& choices) {
     return with_planner<D>(choices, [&]<class P>(P*) -> std::unique_ptr<any_planner<D>> {
         return std::make_unique<detail::erased_planner<P>>(in);
     });
@@ -136,11 +138,11 @@ template <class D> std::vector<std::string> check_names() {
 
 /// Declares that make_planner<D> (with every planner of D) is instantiated in
 /// another translation unit, by HYBRID_INSTANTIATE_PLANNERS(D).
-#define HYBRID_EXTERN_PLANNERS(D)                                                                            \
-    extern template std::unique_ptr<::hybrid::any_planner<D>> hybrid::make_planner<D>(                        \
+#define HYBRID_EXTERN_PLANNERS(D)                                                                                      \
+    extern template std::unique_ptr<::hybrid::any_planner<D>> hybrid::make_planner<D>(                                 \
         const D::instance&, const std::vector<::hybrid::strategy_choice>&)
 /// Instantiates make_planner<D>, with every planner of D, in this translation unit.
-#define HYBRID_INSTANTIATE_PLANNERS(D)                                                                       \
-    template std::unique_ptr<::hybrid::any_planner<D>> hybrid::make_planner<D>(const D::instance&,           \
-                                                                               const std::vector<::hybrid::strategy_choice>&)
+#define HYBRID_INSTANTIATE_PLANNERS(D)                                                                                 \
+    template std::unique_ptr<::hybrid::any_planner<D>> hybrid::make_planner<D>(                                        \
+        const D::instance&, const std::vector<::hybrid::strategy_choice>&)
 HYBRID_GCC_FALSE_POSITIVES_ON

@@ -51,7 +51,7 @@ template <class D, class... Args> class planner {
     static_assert(check_domain<D>());
     using split = detail::search_of<Args...>;
     using composition = typename split::template composition<D>;
-    static_assert(sizeof(composition) > 0);  // instantiating the composition checks its rules, each a sentence
+    static_assert(sizeof(composition) > 0); // instantiating the composition checks its rules, each a sentence
 
 public:
     using domain = D;
@@ -66,7 +66,7 @@ public:
     static strategy::strategy_table strategies() { return composition::table(); }
 
     solve_result solve(const solve_options& opt = {}) const {
-        if constexpr (composition::valid) {  // otherwise the composition's own message is the one error
+        if constexpr (composition::valid) { // otherwise the composition's own message is the one error
             engine_type e(in_, ground_, opt);
             return e.run(makespan(opt));
         } else {
@@ -75,8 +75,9 @@ public:
     }
 
     /// The CNF of the problem at the makespan: encoding, Pre's constraints, goal.
-    void write_dimacs(std::ostream& out, const solve_options& opt = {}) const
-        requires requires(engine_type& e) { e.formula(0); }
+    void write_dimacs(std::ostream& out, const solve_options& opt = {}) const requires requires(engine_type& e) {
+        e.formula(0);
+    }
     {
         engine_type e(in_, ground_, opt);
         auto buf = e.formula(makespan(opt));

@@ -32,7 +32,8 @@ inline std::vector<sat::config> portfolio_configs(std::size_t n, const sat::conf
     for (std::size_t i = 0; i < n; ++i) {
         sat::config c = base;
         if (i > 0) {
-            if (i % 2 == 1) c.restarts = base.restarts == restart_policy::luby ? restart_policy::glucose : restart_policy::luby;
+            if (i % 2 == 1)
+                c.restarts = base.restarts == restart_policy::luby ? restart_policy::glucose : restart_policy::luby;
             if ((i / 2) % 2 == 1) c.default_phase = !base.default_phase;
             c.seed = base.seed + i;
         }
@@ -42,8 +43,8 @@ inline std::vector<sat::config> portfolio_configs(std::size_t n, const sat::conf
 }
 
 struct portfolio_result {
-    solve_result result;     ///< the winner's
-    std::size_t winner = 0;  ///< its index among the configurations
+    solve_result result;    ///< the winner's
+    std::size_t winner = 0; ///< its index among the configurations
 };
 
 /// Runs solve(options with .sat = configs[i]) for every i on a thread of its own
@@ -67,7 +68,7 @@ portfolio_result solve_portfolio(Solve&& solve, const solve_options& options, co
     std::size_t finished = 0;
     std::vector<solve_result> results(n);
     std::vector<std::exception_ptr> errors(n);
-    auto claim = [&](std::size_t i) {  // under mutex: true if member i is (now) the winner
+    auto claim = [&](std::size_t i) { // under mutex: true if member i is (now) the winner
         if (!winner) {
             winner = i;
             stop.store(true);
@@ -107,7 +108,7 @@ portfolio_result solve_portfolio(Solve&& solve, const solve_options& options, co
         std::unique_lock lock(mutex);
         while (!winner && finished < n) {
             changed.wait_for(lock, std::chrono::milliseconds(5));
-            if (options.interrupt && options.interrupt->load()) stop.store(true);  // the members poll `stop` only
+            if (options.interrupt && options.interrupt->load()) stop.store(true); // the members poll `stop` only
         }
     }
     for (auto& t : members) t.join();

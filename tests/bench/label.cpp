@@ -12,10 +12,12 @@ template <class... P> strategy::strategy_table table() { return planner<legged::
 
 TEST_CASE("one strategy on every check gives its name alone") {
     CHECK(bench::configuration_label(table<Filter<legged::leg_reach>, Filter<legged::balance>>()) == "FILT");
-    CHECK(bench::configuration_label(table<Interleaved<legged::leg_reach, lookahead::on>, Interleaved<legged::balance, lookahead::on>>()) ==
+    CHECK(bench::configuration_label(
+              table<Interleaved<legged::leg_reach, lookahead::on>, Interleaved<legged::balance, lookahead::on>>()) ==
           "INT-LA");
     CHECK(bench::configuration_label(
-              table<Replan<legged::leg_reach, replan_mode::batch>, Replan<legged::balance, replan_mode::batch>>()) == "REPL-BATCH");
+              table<Replan<legged::leg_reach, replan_mode::batch>, Replan<legged::balance, replan_mode::batch>>()) ==
+          "REPL-BATCH");
 }
 
 TEST_CASE("mixed strategies are named per check, in check order") {
@@ -26,9 +28,10 @@ TEST_CASE("mixed strategies are named per check, in check order") {
 
 TEST_CASE("the SPEC form names every check") {
     const std::vector<std::string> names{"leg", "bal"};
-    CHECK(bench::configuration_spec(table<Pre<legged::leg_reach>, Interleaved<legged::balance>>(), names) == "leg=pre,bal=int");
-    CHECK(bench::configuration_spec(
-              table<Replan<legged::leg_reach, replan_mode::incremental>, Replan<legged::balance, replan_mode::incremental>>(),
-              names) == "leg=repl-inc,bal=repl-inc");
+    CHECK(bench::configuration_spec(table<Pre<legged::leg_reach>, Interleaved<legged::balance>>(), names) ==
+          "leg=pre,bal=int");
+    CHECK(bench::configuration_spec(table<Replan<legged::leg_reach, replan_mode::incremental>,
+                                          Replan<legged::balance, replan_mode::incremental>>(),
+                                    names) == "leg=repl-inc,bal=repl-inc");
     CHECK(bench::configuration_spec(table<Filter<legged::balance>>(), names) == "leg=none,bal=filt");
 }

@@ -28,7 +28,8 @@ using pre_int = planner<legged::domain, Pre<legged::leg_reach>, Interleaved<legg
 
 std::vector<std::string> tiny_legged() {
     std::vector<std::string> out;
-    for (int k = 1; k <= 5; ++k) out.push_back(std::string(HYBRID_REFERENCE_DIR) + "/tiny/tl-0" + std::to_string(k) + ".json");
+    for (int k = 1; k <= 5; ++k)
+        out.push_back(std::string(HYBRID_REFERENCE_DIR) + "/tiny/tl-0" + std::to_string(k) + ".json");
     return out;
 }
 
@@ -73,18 +74,19 @@ TEST_CASE("the sweep writes one well-formed line per run, agreeing with in-proce
 
     const auto dir = scratch("tiny");
     REQUIRE(bench::write_outputs(records, dir));
-    for (auto f : {"runs.jsonl", "runs.csv", "tables.md", "legged-time-all.png", "legged-cactus.svg", "legged-check-effort.png"})
+    for (auto f :
+         {"runs.jsonl", "runs.csv", "tables.md", "legged-time-all.png", "legged-cactus.svg", "legged-check-effort.png"})
         CHECK(std::filesystem::file_size(dir + "/" + f) > 0);
 
     std::ifstream in(dir + "/runs.jsonl");
     std::string line;
     std::size_t n = 0;
     for (; std::getline(in, line); ++n) {
-        const auto j = nlohmann::json::parse(line);  // an independent parser
+        const auto j = nlohmann::json::parse(line); // an independent parser
         INFO(line);
-        for (auto key : {"instance", "domain", "config", "strategy", "mode", "status", "time_first", "time_all", "ll_time",
-                         "ll_count", "checks", "infeasible_first", "infeasible_all", "plans", "feasible_pct", "peak_rss_mb",
-                         "timed_out", "horizon"})
+        for (auto key : {"instance", "domain", "config", "strategy", "mode", "status", "time_first", "time_all",
+                         "ll_time", "ll_count", "checks", "infeasible_first", "infeasible_all", "plans", "feasible_pct",
+                         "peak_rss_mb", "timed_out", "horizon"})
             CHECK(j.contains(key));
         CHECK(j["status"] == "ok");
         CHECK(j["timed_out"] == false);
@@ -112,7 +114,8 @@ TEST_CASE("the sweep writes one well-formed line per run, agreeing with in-proce
 
 TEST_CASE("a run that reaches its time limit is reported as a timeout with its partial statistics") {
     const auto configs = bench::configurations<legged::domain>(hana::tuple_t<filt>);
-    const auto instances = bench::load_instances({std::string(HYBRID_EXAMPLES_DIR) + "/legged/instances/ll-02.json"}, legged::load_instance);
+    const auto instances = bench::load_instances({std::string(HYBRID_EXAMPLES_DIR) + "/legged/instances/ll-02.json"},
+                                                 legged::load_instance);
     bench::sweep_options opt;
     opt.timeout = 0.2;
     opt.modes = {mode::all};
@@ -120,7 +123,7 @@ TEST_CASE("a run that reaches its time limit is reported as a timeout with its p
     REQUIRE(records.size() == 1);
     CHECK(records[0].status == bench::run_status::timeout);
     CHECK(records[0].stats.timed_out);
-    CHECK(records[0].stats.infeasible_all > 0);  // it reported what it had done
+    CHECK(records[0].stats.infeasible_all > 0); // it reported what it had done
     CHECK(records[0].stats.time_all < 2);
 }
 
@@ -173,11 +176,14 @@ TEST_CASE("runs go in parallel with --jobs and come back in sweep order") {
 
 TEST_CASE("bad requests are refused with a message") {
     const auto configs = bench::configurations<legged::domain>(hana::tuple_t<filt>);
-    CHECK_THROWS_WITH(bench::select(configs, {"INT"}), Catch::Contains("no configuration 'INT'") && Catch::Contains("FILT"));
+    CHECK_THROWS_WITH(bench::select(configs, {"INT"}),
+                      Catch::Contains("no configuration 'INT'") && Catch::Contains("FILT"));
     bench::sweep_options opt;
     opt.shard_index = 2;
     opt.shard_count = 2;
     CHECK_THROWS_AS(bench::plan_runs(1, 1, opt), usage_error);
-    CHECK_THROWS_AS(bench::configurations<legged::domain>(hana::tuple_t<filt, bench::labelled<"FILT", pre_int>>), usage_error);
-    CHECK_THROWS_WITH(bench::record_from_json("{\"run\": 1}", "x.jsonl:3"), Catch::Contains("x.jsonl:3") && Catch::Contains("instance"));
+    CHECK_THROWS_AS(bench::configurations<legged::domain>(hana::tuple_t<filt, bench::labelled<"FILT", pre_int>>),
+                    usage_error);
+    CHECK_THROWS_WITH(bench::record_from_json("{\"run\": 1}", "x.jsonl:3"),
+                      Catch::Contains("x.jsonl:3") && Catch::Contains("instance"));
 }

@@ -17,8 +17,8 @@ using namespace hybrid::bench;
 
 namespace {
 
-run_record make(std::size_t run, const std::string& instance, const std::string& config, hybrid::mode m, run_status status,
-                std::uint64_t plans, double time_all) {
+run_record make(std::size_t run, const std::string& instance, const std::string& config, hybrid::mode m,
+                run_status status, std::uint64_t plans, double time_all) {
     run_record r;
     r.run = run;
     r.instance = instance;
@@ -33,7 +33,7 @@ run_record make(std::size_t run, const std::string& instance, const std::string&
     r.stats.time_all = time_all;
     r.stats.time_first = plans ? time_all / 2 : -1;
     r.stats.timed_out = status == run_status::timeout;
-    r.stats.ll_count = 0;  // drawn at the floor of the log axis, not below it
+    r.stats.ll_count = 0; // drawn at the floor of the log axis, not below it
     return r;
 }
 
@@ -49,7 +49,7 @@ std::vector<run_record> records() {
     return {make(0, "a", "FILT", mode::first, run_status::ok, 1, 0.5),
             make(1, "a", "FILT", mode::all, run_status::timeout, 2, 10.0),
             make(2, "a", "INT", mode::first, run_status::ok, 1, 0.0001),
-            make(3, "a", "INT", mode::all, run_status::ok, 250, 0.2),  // stopped at max_plans
+            make(3, "a", "INT", mode::all, run_status::ok, 250, 0.2), // stopped at max_plans
             make(4, "b", "FILT", mode::first, run_status::ok, 1, 0.3),
             make(5, "b", "FILT", mode::all, run_status::ok, 144, 3.0),
             make(6, "b", "INT", mode::first, run_status::ok, 1, 0.001),
@@ -61,9 +61,9 @@ std::vector<run_record> records() {
 TEST_CASE("capped: an ALL run that stopped at max_plans, and only that", "[bench][tables]") {
     const auto r = records();
     CHECK(r[3].capped());
-    CHECK_FALSE(r[5].capped());  // 144 < 250: the total
-    CHECK_FALSE(r[1].capped());  // stopped by time, not by the cap
-    CHECK_FALSE(r[2].capped());  // FIRST
+    CHECK_FALSE(r[5].capped()); // 144 < 250: the total
+    CHECK_FALSE(r[1].capped()); // stopped by time, not by the cap
+    CHECK_FALSE(r[2].capped()); // FIRST
     const auto line = nlohmann::json::parse(to_json_line(r[3]));
     CHECK(line["capped"] == true);
     CHECK(record_from_json(to_json_line(r[3]), "line").capped());
@@ -85,23 +85,26 @@ TEST_CASE("tables.md has a table per instance beside the averages, each run mark
     CHECK(md.find("[1]") != std::string::npos);
 }
 
-TEST_CASE("plots: stopped runs apart from finished ones, a style per configuration, a floor on log axes", "[bench][plots]") {
-    const auto dir = (std::filesystem::temp_directory_path() / ("hybrid-bench-tables-" + std::to_string(::getpid()))).string();
+TEST_CASE("plots: stopped runs apart from finished ones, a style per configuration, a floor on log axes",
+          "[bench][plots]") {
+    const auto dir =
+        (std::filesystem::temp_directory_path() / ("hybrid-bench-tables-" + std::to_string(::getpid()))).string();
     std::filesystem::create_directories(dir);
-    write_plots(records(), dir);  // the data and the script, whether or not gnuplot is there
+    write_plots(records(), dir); // the data and the script, whether or not gnuplot is there
     const std::string data = slurp(dir + "/toy-time-all.dat");
     CHECK(data.find("instance FILT FILT-stopped INT INT-stopped\n") == 0);
-    CHECK(data.find("a - 10 0.2 -\n") != std::string::npos);  // FILT's timeout in its own column
+    CHECK(data.find("a - 10 0.2 -\n") != std::string::npos); // FILT's timeout in its own column
     CHECK(data.find("b 3 - 0.05 -\n") != std::string::npos);
     const std::string cactus = slurp(dir + "/toy-cactus.dat");
-    CHECK(cactus.find("10") == std::string::npos);  // the timed-out run is not among the finished
+    CHECK(cactus.find("10") == std::string::npos); // the timed-out run is not among the finished
     const std::string effort = slurp(dir + "/toy-check-effort.dat");
-    CHECK(effort.find("FILT 1 1") != std::string::npos);  // 0 checks drawn at the floor, 1
+    CHECK(effort.find("FILT 1 1") != std::string::npos); // 0 checks drawn at the floor, 1
     const std::string gp = slurp(dir + "/plots.gp");
     std::set<std::string> styles;
-    for (std::size_t at = gp.find("with linespoints"); at != std::string::npos; at = gp.find("with linespoints", at + 1))
+    for (std::size_t at = gp.find("with linespoints"); at != std::string::npos;
+         at = gp.find("with linespoints", at + 1))
         styles.insert(gp.substr(at, gp.find(" title", at) - at));
-    CHECK(styles.size() == 2);  // time-all and cactus reuse each configuration's style: two configurations, two styles
+    CHECK(styles.size() == 2); // time-all and cactus reuse each configuration's style: two configurations, two styles
     CHECK(gp.find("set yrange [0.0005:*]") != std::string::npos);
     CHECK(gp.find("stopped by a limit") != std::string::npos);
     std::filesystem::remove_all(dir);

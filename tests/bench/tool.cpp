@@ -38,9 +38,10 @@ std::vector<nlohmann::json> runs(const std::string& dir) {
 } // namespace
 
 TEST_CASE("shards merged give the runs of the whole sweep") {
-    const std::string common = "--instances " + tiny + "tl-01.json --instances " + tiny + "tl-02.json --instances " + tiny +
-                               "tl-03.json --domain legged --configs FILT,PRE+INT,REPL --timeout 30 ";
-    const auto whole = scratch("whole"), s0 = scratch("s0"), s1 = scratch("s1"), s2 = scratch("s2"), merged = scratch("merged");
+    const std::string common = "--instances " + tiny + "tl-01.json --instances " + tiny + "tl-02.json --instances " +
+                               tiny + "tl-03.json --domain legged --configs FILT,PRE+INT,REPL --timeout 30 ";
+    const auto whole = scratch("whole"), s0 = scratch("s0"), s1 = scratch("s1"), s2 = scratch("s2"),
+               merged = scratch("merged");
     REQUIRE(run(common + "--out " + whole) == 0);
     REQUIRE(run(common + "--shard 0/3 --out " + s0) == 0);
     REQUIRE(run(common + "--shard 1/3 --out " + s1) == 0);
@@ -50,16 +51,16 @@ TEST_CASE("shards merged give the runs of the whole sweep") {
     const auto a = runs(whole), b = runs(merged);
     REQUIRE(a.size() == 3 * 3 * 2);
     CHECK(a == b);
-    CHECK(WEXITSTATUS(run("merge --out " + merged + "-twice " + s0 + " " + s0)) == 1);  // a run twice
-    CHECK(WEXITSTATUS(run("merge --out " + merged + "-missing " + s0 + " " + s2)) == 1);  // shard 1 missing
+    CHECK(WEXITSTATUS(run("merge --out " + merged + "-twice " + s0 + " " + s0)) == 1);   // a run twice
+    CHECK(WEXITSTATUS(run("merge --out " + merged + "-missing " + s0 + " " + s2)) == 1); // shard 1 missing
     CHECK(!std::filesystem::exists(merged + "-missing/runs.jsonl"));
     REQUIRE(run("merge --partial --out " + merged + "-partial " + s0 + " " + s2) == 0);
     CHECK(runs(merged + "-partial").size() == 12);
-    const auto other = scratch("other");  // the same instances and shard, another limit: another sweep
+    const auto other = scratch("other"); // the same instances and shard, another limit: another sweep
     REQUIRE(run(common + "--max-plans 3 --shard 1/3 --out " + other) == 0);
     CHECK(WEXITSTATUS(run("merge --out " + merged + "-mixed " + s0 + " " + other + " " + s2)) == 1);
     CHECK(WEXITSTATUS(run("merge --partial --out " + merged + "-mixed " + s0 + " " + other + " " + s2)) == 1);
-    REQUIRE(run(common + "--shard 1/3 --dry-run > " + other + "/plan.json") == 0);  // the identity without running
+    REQUIRE(run(common + "--shard 1/3 --dry-run > " + other + "/plan.json") == 0); // the identity without running
     std::ifstream plan(other + "/plan.json");
     const auto identity = nlohmann::json::parse(plan);
     std::ifstream manifest(s1 + "/shard.json");
@@ -93,16 +94,18 @@ TEST_CASE("hybrid-bench shares the tools' command line: --help, --version, named
     };
     const auto [help_code, help] = output("--help", "help");
     CHECK(help_code == 0);
-    for (const char* word : {"--instances", "--domain", "--configs", "--timeout", "--max-plans", "--memory-limit", "--jobs",
-                             "--shard", "--dry-run", "--out", "merge", "PRE+INT"})
+    for (const char* word : {"--instances", "--domain", "--configs", "--timeout", "--max-plans", "--memory-limit",
+                             "--jobs", "--shard", "--dry-run", "--out", "merge", "PRE+INT"})
         CHECK(help.find(word) != std::string::npos);
     const auto [version_code, version] = output("--version", "version");
     CHECK(version_code == 0);
     CHECK(version.starts_with("hybrid-bench "));
-    const auto [twice_code, twice] = output("--domain legged --domain legged --instances " + tiny + "tl-01.json --out x", "twice");
+    const auto [twice_code, twice] =
+        output("--domain legged --domain legged --instances " + tiny + "tl-01.json --out x", "twice");
     CHECK(twice_code == 1);
     CHECK(twice.find("hybrid-bench: --domain is given twice") != std::string::npos);
-    const auto [jobs_code, jobs] = output("--domain legged --instances " + tiny + "tl-01.json --jobs many --out x", "jobs");
+    const auto [jobs_code, jobs] =
+        output("--domain legged --instances " + tiny + "tl-01.json --jobs many --out x", "jobs");
     CHECK(jobs_code == 1);
     CHECK(jobs.find("--jobs expects a positive integer, not 'many'") != std::string::npos);
     std::filesystem::remove_all(dir);

@@ -9,8 +9,12 @@
 namespace mini {
 struct instance {};
 struct lamp : hybrid::fixed_objects<2> {};
-struct on : hybrid::boolean_fluent<hybrid::args<lamp>> { static constexpr std::string_view name = "on"; };
-struct unlisted : hybrid::boolean_fluent<hybrid::args<lamp>> { static constexpr std::string_view name = "unlisted"; };
+struct on : hybrid::boolean_fluent<hybrid::args<lamp>> {
+    static constexpr std::string_view name = "on";
+};
+struct unlisted : hybrid::boolean_fluent<hybrid::args<lamp>> {
+    static constexpr std::string_view name = "unlisted";
+};
 struct first_check {
     static constexpr std::string_view name = "first";
     static void reads(auto& r) { r.template read<on>(0); }

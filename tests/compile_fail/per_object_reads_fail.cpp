@@ -1,4 +1,5 @@
-// expect: hybrid: a per-object check (using per = ...) reads its object's fluents: static void reads(auto& r, int object)
+// expect: hybrid: a per-object check (using per = ...) reads its object's fluents: static void reads(auto& r, int
+// object)
 #include "mini_domain.hpp"
 struct per_lamp {
     static constexpr std::string_view name = "per_lamp";

@@ -27,9 +27,7 @@ std::vector<std::vector<sat::lbool>> models(const clause_buffer& buf, int k, std
     });
     return out;
 }
-bool value(const std::vector<sat::lbool>& m, lit l) {
-    return (m[l.variable()] == sat::lbool::true_) != l.negated();
-}
+bool value(const std::vector<sat::lbool>& m, lit l) { return (m[l.variable()] == sat::lbool::true_) != l.negated(); }
 } // namespace
 
 TEST_CASE("ladder: 'some x' defined exactly, with and without at-most-one") {
@@ -57,7 +55,7 @@ TEST_CASE("conjunction: defined exactly") {
     for (int k = 1; k <= 5; ++k) {
         clause_buffer buf;
         std::vector<lit> x;
-        for (int i = 0; i < k; ++i) x.push_back(lit::make(buf.new_var(), i % 2 == 1));  // mixed signs
+        for (int i = 0; i < k; ++i) x.push_back(lit::make(buf.new_var(), i % 2 == 1)); // mixed signs
         lit f = encode::conjunction(buf, x);
         for (std::uint32_t in = 0; in < (1u << k); ++in) {
             auto ms = models(buf, k, in);

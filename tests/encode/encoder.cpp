@@ -79,7 +79,9 @@ template <class D, class Load> void for_tiny(const std::string& domain, Load loa
 
 } // namespace
 
-TEST_CASE("encoder: candidates of the tiny legged instances") { for_tiny<legged::domain>("legged", legged::load_instance); }
+TEST_CASE("encoder: candidates of the tiny legged instances") {
+    for_tiny<legged::domain>("legged", legged::load_instance);
+}
 TEST_CASE("encoder: candidates of the tiny manipulation instances") {
     for_tiny<manipulation::domain>("manipulation", manipulation::load_instance);
 }
@@ -98,31 +100,37 @@ TEST_CASE("encoder: candidates of the toy and tutorial domains, every makespan u
 
 TEST_CASE("encoder: ALL without checks stops at the cap on public instances") {
     for (const char* name : {"ll-01", "rm-02"}) {
-        auto f = test_support::instance_file(std::string(name[0] == 'l' ? "legged/" : "manipulation/") + name + ".json");
+        auto f =
+            test_support::instance_file(std::string(name[0] == 'l' ? "legged/" : "manipulation/") + name + ".json");
         CAPTURE(f);
         auto ref = expected(f);
         auto exact = ref.contains("candidates_exact") ? ref["candidates_exact"] : ref["candidates"];
         REQUIRE(exact.get<std::uint64_t>() > 10000);
         auto run = [&](auto in) {
-            using D = std::conditional_t<std::is_same_v<decltype(in), legged::instance>, legged::domain, manipulation::domain>;
+            using D = std::conditional_t<std::is_same_v<decltype(in), legged::instance>, legged::domain,
+                                         manipulation::domain>;
             auto r = test_support::run_spec<D>(in, "all=none", {.mode = mode::all, .max_plans = 10000});
             CHECK(r.plans.size() == 10000);
             CHECK(r.stats.plans == 10000);
             CHECK(r.plan_set().size() == 10000);
             planner<D> p(in);
             std::size_t invalid = 0;
-            for (const auto& plan : p.solve({.mode = mode::all, .max_plans = 200}).plans) invalid += p.validate(plan, false).has_value();
+            for (const auto& plan : p.solve({.mode = mode::all, .max_plans = 200}).plans)
+                invalid += p.validate(plan, false).has_value();
             CHECK(invalid == 0);
         };
-        if (name[0] == 'l') run(legged::load_instance(f));
-        else run(manipulation::load_instance(f));
+        if (name[0] == 'l')
+            run(legged::load_instance(f));
+        else
+            run(manipulation::load_instance(f));
     }
 }
 
 TEST_CASE("encoder: the same instance gives the same plans in the same order") {
     auto f = test_support::reference_file("tiny/tl-02.json");
     auto in = legged::load_instance(f);
-    auto a = enumerate_candidates<legged::domain>(in, in.horizon), b = enumerate_candidates<legged::domain>(in, in.horizon);
+    auto a = enumerate_candidates<legged::domain>(in, in.horizon),
+         b = enumerate_candidates<legged::domain>(in, in.horizon);
     CHECK(a.plans == b.plans);
     auto m = manipulation::load_instance(test_support::instance_file("manipulation/rm-02.json"));
     auto x = test_support::run_spec<manipulation::domain>(m, "all=int", {.mode = mode::all});
@@ -156,14 +164,17 @@ TEST_CASE("encoder: the incremental horizon finds the smallest makespan") {
     for (const auto& f : instance_files(test_support::reference_file("tiny"), "manipulation")) {
         CAPTURE(f);
         auto in = manipulation::load_instance(f);
-        check_incremental<manipulation::domain>(in, in.horizon + 1, smallest_by_steps<manipulation::domain>(in, in.horizon + 1));
+        check_incremental<manipulation::domain>(in, in.horizon + 1,
+                                                smallest_by_steps<manipulation::domain>(in, in.horizon + 1));
     }
     for (const char* name : {"legged/ll-01", "legged/ll-02", "manipulation/rm-01", "manipulation/rm-02"}) {
         auto f = test_support::instance_file(std::string(name) + ".json");
         CAPTURE(f);
         int ref = expected(f).at("min_makespan").get<int>();
-        if (name[0] == 'l') check_incremental<legged::domain>(legged::load_instance(f), ref + 2, ref);
-        else check_incremental<manipulation::domain>(manipulation::load_instance(f), ref + 2, ref);
+        if (name[0] == 'l')
+            check_incremental<legged::domain>(legged::load_instance(f), ref + 2, ref);
+        else
+            check_incremental<manipulation::domain>(manipulation::load_instance(f), ref + 2, ref);
     }
     toy::instance toy{.cells = 3, .max_on = 3};
     check_incremental<toy::domain>(toy, 6, smallest_by_steps<toy::domain>(toy, 6));

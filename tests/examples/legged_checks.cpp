@@ -54,9 +54,9 @@ TEST_CASE("L_bal: four legs", "[examples][legged]") {
 TEST_CASE("L_bal: three legs (one lifted)", "[examples][legged]") {
     const std::vector<cell> legs{{1, 1}, {4, 1}, {1, 4}};
     CHECK(balanced(legs, {2, 2}));
-    CHECK_FALSE(balanced(legs, {3, 2}));   // on the hypotenuse x + y = 5
+    CHECK_FALSE(balanced(legs, {3, 2})); // on the hypotenuse x + y = 5
     CHECK_FALSE(balanced(legs, {3, 3}));
-    CHECK_FALSE(balanced(legs, {1, 2}));   // on a leg-to-leg edge
+    CHECK_FALSE(balanced(legs, {1, 2})); // on a leg-to-leg edge
 }
 
 TEST_CASE("L_bal: collinear legs and too few legs never balance", "[examples][legged]") {

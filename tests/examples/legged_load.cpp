@@ -6,9 +6,9 @@
 
 #include "load_support.hpp"
 
-using nlohmann::json;
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
+using nlohmann::json;
 
 namespace {
 // ll-03: legs [2,9] [4,7] [2,7] [0,7], CM [2,8], blocked includes [1,7] and [2,6].
@@ -171,7 +171,8 @@ TEST_CASE("legs: count, blocked cells, shared cells", "[examples][legged][load]"
 TEST_CASE("an initial state failing a check", "[examples][legged][load]") {
     json j = good();
     j["legs"][1] = {5, 7}; // dx = 3, dy = 1 from the CM: out of reach
-    CHECK(error(j) == "ll-03.json: legs[1]: initial state fails L_leg: cell [5, 7] is out of reach of the CM at [2, 8]");
+    CHECK(error(j) ==
+          "ll-03.json: legs[1]: initial state fails L_leg: cell [5, 7] is out of reach of the CM at [2, 8]");
     j = good();
     j["cm"] = {2, 7}; // on the hull's edge from [0, 7] to [4, 7]
     CHECK(error(j) ==

@@ -62,10 +62,10 @@ TEST_CASE("legged: FILT on both checks stops at its limit with consistent partia
         CHECK(r.stats.timed_out);
         CHECK(r.stats.time_first < 0);
         CHECK(r.stats.infeasible_first == r.stats.infeasible_all);
-        CHECK(r.stats.infeasible_all > 1000);  // it did enumerate and refute candidates
+        CHECK(r.stats.infeasible_all > 1000); // it did enumerate and refute candidates
         CHECK(r.stats.feasible_pct == 0);
     } else {
-        CHECK(r.plans.size() == 1);  // found by luck within the limit: then it must be the one plan
+        CHECK(r.plans.size() == 1); // found by luck within the limit: then it must be the one plan
     }
 }
 

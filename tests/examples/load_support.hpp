@@ -18,11 +18,9 @@ inline std::vector<std::string> shipped_instance_files(const std::string& domain
     std::vector<std::string> files;
     for (const std::string& dir : {test_support::instance_file(domain + "/"), test_support::reference_file("tiny")})
         for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
-            if (entry.path().extension() != ".json" || entry.path().filename() == "expected.json")
-                continue;
+            if (entry.path().extension() != ".json" || entry.path().filename() == "expected.json") continue;
             std::ifstream in(entry.path());
-            if (nlohmann::json::parse(in).value("domain", "") == domain)
-                files.push_back(entry.path().string());
+            if (nlohmann::json::parse(in).value("domain", "") == domain) files.push_back(entry.path().string());
         }
     return files;
 }
@@ -33,8 +31,7 @@ inline nlohmann::json read_json(const std::string& path) {
 }
 
 /// The input_error message of `parse(j)`, or "" when it loads.
-template <typename Parse>
-std::string error_of(Parse parse, const nlohmann::json& j) {
+template <typename Parse> std::string error_of(Parse parse, const nlohmann::json& j) {
     try {
         parse(j);
     } catch (const hybrid::input_error& e) {

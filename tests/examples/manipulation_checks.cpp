@@ -18,8 +18,8 @@ manipulation::instance rm01() {
 TEST_CASE("L_rob and L_pay equal the reference tables of rm-01, per input", "[examples][manipulation]") {
     const auto in = rm01();
     REQUIRE(in.cells() == 121);
-    for (const auto& [file, check] :
-         {std::pair{"rob_rm-01.txt", &manipulation::robots_clear}, std::pair{"pay_rm-01.txt", &manipulation::payload_clear}}) {
+    for (const auto& [file, check] : {std::pair{"rob_rm-01.txt", &manipulation::robots_clear},
+                                      std::pair{"pay_rm-01.txt", &manipulation::payload_clear}}) {
         const auto rows = read_truth_table(file);
         REQUIRE(rows.size() == 14641);
         std::size_t mismatches = 0;
@@ -58,10 +58,11 @@ TEST_CASE("the batch tables equal the per-input checks and the reference tables"
 
 TEST_CASE("batch equals per-input on every shipped manipulation instance", "[examples][manipulation]") {
     for (const std::string& file :
-         {test_support::instance_file("manipulation/rm-02.json"), test_support::instance_file("manipulation/rm-03.json"),
-          test_support::instance_file("manipulation/rm-04.json"), test_support::instance_file("manipulation/rm-05.json"),
-          test_support::reference_file("tiny/tm-01.json"), test_support::reference_file("tiny/tm-03.json"),
-          test_support::reference_file("tiny/tm-05.json")}) {
+         {test_support::instance_file("manipulation/rm-02.json"),
+          test_support::instance_file("manipulation/rm-03.json"),
+          test_support::instance_file("manipulation/rm-04.json"),
+          test_support::instance_file("manipulation/rm-05.json"), test_support::reference_file("tiny/tm-01.json"),
+          test_support::reference_file("tiny/tm-03.json"), test_support::reference_file("tiny/tm-05.json")}) {
         INFO(file);
         const auto in = manipulation::load_instance(file);
         const auto tables = manipulation::precompute_tables(in);
@@ -82,8 +83,7 @@ TEST_CASE("cell points and indices", "[examples][manipulation]") {
     CHECK(in.index({0, 0}) == 0);
     CHECK(in.index({0, 1}) == 1);
     CHECK(in.index({1, 0}) == 11);
-    for (int i = 0; i < in.cells(); ++i)
-        CHECK(in.index(in.cell_at(i)) == i);
+    for (int i = 0; i < in.cells(); ++i) CHECK(in.index(in.cell_at(i)) == i);
 }
 
 TEST_CASE("L_pay and L_rob on hand-made cases", "[examples][manipulation]") {
@@ -91,7 +91,7 @@ TEST_CASE("L_pay and L_rob on hand-made cases", "[examples][manipulation]") {
     // An obstacle lying on the table along y under x = 0.25: the rod from (0.2, 0.5) to
     // (0.3, 0.5) at height 0.05 passes 0.05 above its axis.
     in.obstacles = {{Eigen::Vector3d(0.25, 0.0, 0.0), Eigen::Vector3d(0.25, 1.0, 0.0), 0.01}};
-    CHECK(manipulation::payload_clear(in, {2, 5}, {3, 5}));       // 0.05 > 0.02 + 0.01
+    CHECK(manipulation::payload_clear(in, {2, 5}, {3, 5})); // 0.05 > 0.02 + 0.01
     in.obstacles[0].radius = 0.04;
     CHECK_FALSE(manipulation::payload_clear(in, {2, 5}, {3, 5})); // 0.05 <= 0.02 + 0.04
     CHECK(manipulation::payload_clear(in, {5, 5}, {6, 5}));       // far along x

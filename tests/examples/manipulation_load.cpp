@@ -6,9 +6,9 @@
 
 #include "load_support.hpp"
 
-using nlohmann::json;
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
+using nlohmann::json;
 
 namespace {
 // rm-01: 11x11, blocked [1,9] [10,10]; end effectors [5,8] and [8,8];

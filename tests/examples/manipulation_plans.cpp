@@ -63,5 +63,6 @@ TEST_CASE("manipulation: the incremental horizon is the smallest makespan") {
 }
 
 TEST_CASE("manipulation: the slack instances with INT") {
-    for (const auto& f : test_support::instance_files(instance_file("manipulation/slack"), "manipulation")) check_all(f, "all=int");
+    for (const auto& f : test_support::instance_files(instance_file("manipulation/slack"), "manipulation"))
+        check_all(f, "all=int");
 }

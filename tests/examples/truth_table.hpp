@@ -19,7 +19,6 @@ inline std::vector<truth_row> read_truth_table(const std::string& name) {
     REQUIRE(in);
     std::vector<truth_row> rows;
     truth_row r;
-    while (in >> r.cells[0] >> r.cells[1] >> r.cells[2] >> r.cells[3] >> r.value)
-        rows.push_back(r);
+    while (in >> r.cells[0] >> r.cells[1] >> r.cells[2] >> r.cells[3] >> r.value) rows.push_back(r);
     return rows;
 }

@@ -21,10 +21,9 @@ inline constexpr int plan_max_horizon = 5;
 /// And those up to this many cells lowered (larger ones are valid but slow to ground).
 inline constexpr int lower_max_cells = 400;
 
-template <class Planner, class Parse>
-int instance_target(const std::uint8_t* data, std::size_t size, Parse parse) {
+template <class Planner, class Parse> int instance_target(const std::uint8_t* data, std::size_t size, Parse parse) {
     const auto j = nlohmann::json::parse(data, data + size, nullptr, /*allow_exceptions=*/false);
-    if (j.is_discarded()) return 0;  // not JSON: read_file's message, not the loader's concern
+    if (j.is_discarded()) return 0; // not JSON: read_file's message, not the loader's concern
     typename Planner::instance_type in;
     try {
         in = parse(j, "fuzz.json");

@@ -80,7 +80,7 @@ TEST_CASE("capsules", "[geometry][segment_distance]") {
     const capsule y{V(0, 1, 0), V(1, 1, 0), 0.25};
     CHECK(capsule_distance(x, y) == Approx(0.5));
     CHECK_FALSE(capsules_intersect(x, y));
-    CHECK(capsules_intersect(x, capsule{V(0, 1, 0), V(1, 1, 0), 0.75}));  // touching
-    CHECK(capsules_intersect(x, capsule{V(0, 1, 0), V(1, 1, 0), 0.8}));   // overlapping
+    CHECK(capsules_intersect(x, capsule{V(0, 1, 0), V(1, 1, 0), 0.75})); // touching
+    CHECK(capsules_intersect(x, capsule{V(0, 1, 0), V(1, 1, 0), 0.8}));  // overlapping
     CHECK(capsule_distance(x, capsule{V(0, 1, 0), V(1, 1, 0), 0.8}) < 0.0);
 }

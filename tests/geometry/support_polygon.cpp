@@ -16,18 +16,18 @@ TEST_CASE("four feet: interior, boundary, vertices, outside", "[geometry][suppor
     const std::vector<P> square{{1, 1}, {3, 1}, {1, 3}, {3, 3}}; // not in hull order
     CHECK(inside(square, {2, 2}));
     CHECK(inside(square, {1.5, 2.9}));
-    CHECK_FALSE(inside(square, {1, 2}));   // on an edge
+    CHECK_FALSE(inside(square, {1, 2})); // on an edge
     CHECK_FALSE(inside(square, {2, 3}));
-    CHECK_FALSE(inside(square, {3, 3}));   // a vertex
+    CHECK_FALSE(inside(square, {3, 3})); // a vertex
     CHECK_FALSE(inside(square, {1, 1}));
-    CHECK_FALSE(inside(square, {0, 0}));   // outside
+    CHECK_FALSE(inside(square, {0, 0})); // outside
     CHECK_FALSE(inside(square, {4, 2}));
 }
 
 TEST_CASE("three feet: a triangle", "[geometry][support_polygon]") {
     const std::vector<P> tri{{0, 0}, {4, 0}, {0, 4}};
     CHECK(inside(tri, {1, 1}));
-    CHECK_FALSE(inside(tri, {2, 2}));      // on the hypotenuse
+    CHECK_FALSE(inside(tri, {2, 2})); // on the hypotenuse
     CHECK_FALSE(inside(tri, {2, 0}));
     CHECK_FALSE(inside(tri, {0, 4}));
     CHECK_FALSE(inside(tri, {3, 3}));
@@ -37,7 +37,7 @@ TEST_CASE("three feet: a triangle", "[geometry][support_polygon]") {
 
 TEST_CASE("four feet, one inside the hull of the other three", "[geometry][support_polygon]") {
     const std::vector<P> feet{{0, 0}, {6, 0}, {0, 6}, {1, 1}};
-    CHECK(inside(feet, {1, 1}));           // the inner foot is not a hull vertex
+    CHECK(inside(feet, {1, 1})); // the inner foot is not a hull vertex
     CHECK(inside(feet, {2, 2}));
     CHECK_FALSE(inside(feet, {3, 3}));
 }
@@ -69,9 +69,10 @@ TEST_CASE("too many feet", "[geometry][support_polygon]") {
     CHECK(inside(many, {5, 5}));
 }
 
-TEST_CASE("support_hull: the corners of the hull, once each, an interior point left out", "[geometry][support_polygon]") {
+TEST_CASE("support_hull: the corners of the hull, once each, an interior point left out",
+          "[geometry][support_polygon]") {
     using hybrid::geometry::support_hull;
-    const std::vector<P> feet{{1, 1}, {3, 1}, {2, 2}, {1, 3}, {3, 3}};  // (2, 2) is inside
+    const std::vector<P> feet{{1, 1}, {3, 1}, {2, 2}, {1, 3}, {3, 3}}; // (2, 2) is inside
     auto hull = support_hull(feet);
     REQUIRE(hull.size() == 4);
     auto sorted = hull;

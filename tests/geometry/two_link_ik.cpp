@@ -55,13 +55,13 @@ TEST_CASE("elbow up: above the shoulder-target line, in the vertical plane", "[g
 
 TEST_CASE("reach boundaries are unreachable", "[geometry][two_link_ik]") {
     const V s(0, 0, 0);
-    CHECK_FALSE(elbow_up(s, V(2.0, 0, 0), 1.0, 1.0));      // d == upper + fore: stretched
-    CHECK_FALSE(elbow_up(s, V(2.5, 0, 0), 1.0, 1.0));      // too far
+    CHECK_FALSE(elbow_up(s, V(2.0, 0, 0), 1.0, 1.0)); // d == upper + fore: stretched
+    CHECK_FALSE(elbow_up(s, V(2.5, 0, 0), 1.0, 1.0)); // too far
     CHECK(elbow_up(s, V(1.999, 0, 0), 1.0, 1.0));
-    CHECK_FALSE(elbow_up(s, V(0.4, 0, 0), 0.9, 0.5));      // d == |upper - fore|: folded
-    CHECK_FALSE(elbow_up(s, V(0.3, 0, 0), 0.9, 0.5));      // too close
+    CHECK_FALSE(elbow_up(s, V(0.4, 0, 0), 0.9, 0.5)); // d == |upper - fore|: folded
+    CHECK_FALSE(elbow_up(s, V(0.3, 0, 0), 0.9, 0.5)); // too close
     CHECK(elbow_up(s, V(0.41, 0, 0), 0.9, 0.5));
-    CHECK_FALSE(elbow_up(s, s, 1.0, 1.0));                 // d == 0 == |upper - fore|
+    CHECK_FALSE(elbow_up(s, s, 1.0, 1.0)); // d == 0 == |upper - fore|
 }
 
 TEST_CASE("a vertical shoulder-target line is unreachable", "[geometry][two_link_ik]") {

@@ -28,7 +28,8 @@ std::uint64_t count_by_subsets(const ground_problem& g, const state& s, int n,
     return total;
 }
 
-template <class D> std::function<bool(const state&)> passes_checks(const typename D::instance& in, const ground_problem& g) {
+template <class D>
+std::function<bool(const state&)> passes_checks(const typename D::instance& in, const ground_problem& g) {
     return [&in, &g](const state& s) {
         std::vector<int> v;
         for (const auto& c : g.checks) {
@@ -95,6 +96,6 @@ TEST_CASE("explore: plan counts of the tutorial domain") {
         auto keep = passes_checks<fetch::domain>(in, g);
         CHECK(count_plans(g, n, keep) == count_by_subsets(g, g.initial, n, keep));
     }
-    CHECK(count_plans(g, 3) == 0);  // grasp, reach, release at least, then the cup is one cell short
+    CHECK(count_plans(g, 3) == 0); // grasp, reach, release at least, then the cup is one cell short
     CHECK(count_plans(g, 4) > 0);
 }

@@ -43,7 +43,8 @@ TEST_CASE("lowering the toy domain: actions, labels and static applicability") {
     CHECK(g.num_actions == 4 + 2 + 4);
     CHECK(g.action_names[index_of(g.action_names, "move(R)")] == "move(R)");
     CHECK(g.action_names.front() == "toggle(0)");
-    for (int c = 0; c < 4; ++c) CHECK(g.enabled[index_of(g.action_names, "jump(" + std::to_string(c) + ")")] == (c != 3));
+    for (int c = 0; c < 4; ++c)
+        CHECK(g.enabled[index_of(g.action_names, "jump(" + std::to_string(c) + ")")] == (c != 3));
     CHECK(std::count(g.enabled.begin(), g.enabled.end(), true) == 9);
     // A disabled action contributes no rule: no step clause or effect mentions it.
     auto disabled = index_of(g.action_names, "jump(3)");
@@ -52,9 +53,11 @@ TEST_CASE("lowering the toy domain: actions, labels and static applicability") {
         for (auto l : c) CHECK(l.index != g.num_atoms + disabled);
     // toggle(c): two conditional effects; jump(c): one unconditional effect.
     auto toggle0 = index_of(g.action_names, "toggle(0)");
-    CHECK(std::count_if(g.effects.begin(), g.effects.end(), [&](const auto& e) { return e.action == toggle0 && e.conditions.size() == 1; }) == 2);
+    CHECK(std::count_if(g.effects.begin(), g.effects.end(),
+                        [&](const auto& e) { return e.action == toggle0 && e.conditions.size() == 1; }) == 2);
     auto jump1 = index_of(g.action_names, "jump(1)");
-    CHECK(std::count_if(g.effects.begin(), g.effects.end(), [&](const auto& e) { return e.action == jump1 && e.conditions.empty(); }) == 1);
+    CHECK(std::count_if(g.effects.begin(), g.effects.end(),
+                        [&](const auto& e) { return e.action == jump1 && e.conditions.empty(); }) == 1);
 }
 
 TEST_CASE("lowering the toy domain: step rules become action groups") {
@@ -95,7 +98,7 @@ TEST_CASE("lowering the toy domain: ground checks, split per object, with guards
 
 TEST_CASE("lowering refuses an argument outside its object set, naming it") {
     toy::instance in;
-    in.toggle_arg_offset = 1;  // toggle(2) refers to lamp 3 of 3
+    in.toggle_arg_offset = 1; // toggle(2) refers to lamp 3 of 3
     auto msg = usage_message(in);
     CHECK_THAT(msg, Catch::Contains("argument 0 = 3 is outside its object set (size 3)"));
 }

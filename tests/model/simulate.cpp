@@ -29,7 +29,7 @@ TEST_CASE("simulate: step rules") {
     auto s0 = f.g.initial;
     CHECK(f.sim.refuse_step(s0, {}) == "the step has no action, and the step rules ask for at least one");
     CHECK(f.sim.refuse_step(s0, f.step("jump(2)")) == "jump(2) is never applicable");
-    CHECK(f.sim.refuse_step(s0, f.step("move(R) move(L)")).has_value());  // move(L) off the line, and two moves
+    CHECK(f.sim.refuse_step(s0, f.step("move(R) move(L)")).has_value()); // move(L) off the line, and two moves
     auto at1 = fixture::make({}, 1);
     CHECK(f.sim.refuse_step(at1, f.step("move(R) move(L)")) == "two actions of one at-most-one group");
     CHECK(f.sim.refuse_step(at1, f.step("move(R) jump(0)")) == "actions of two exclusive groups share the step");
@@ -37,7 +37,7 @@ TEST_CASE("simulate: step rules") {
     auto why = f.sim.refuse_step(s0, f.step("toggle(1)"));
     REQUIRE(why);
     CHECK_THAT(*why, Catch::Contains("precondition") && Catch::Contains("!toggle(1)") && Catch::Contains("at()=1"));
-    CHECK(f.sim.refuse_step(s0, f.step("move(L)")).has_value());  // never off the line
+    CHECK(f.sim.refuse_step(s0, f.step("move(L)")).has_value()); // never off the line
     CHECK_FALSE(f.sim.refuse_step(s0, f.step("toggle(0) move(R)")));
     CHECK_FALSE(f.sim.refuse_step(s0, f.step("toggle(0) jump(1)")));
 }

@@ -29,14 +29,15 @@ TEST_CASE("validate: wrong plans are rejected with the reason") {
     toy::instance in{.cells = 2, .max_on = 2};
     CHECK(check(in, "toggle(0)") == "the goal does not hold in the final state");
     CHECK(check(in, "toggle(0);toggle(1)") == "step 1: a precondition or step rule fails: !toggle(1) | at()=1");
-    CHECK(check(in, "toggle(0) move(R); ;toggle(1)") == "step 1: the step has no action, and the step rules ask for at least one");
+    CHECK(check(in, "toggle(0) move(R); ;toggle(1)") ==
+          "step 1: the step has no action, and the step rules ask for at least one");
     CHECK(check(in, "toggle(0) jump(1);toggle(1)") == "step 0: jump(1) is never applicable");
 }
 
 TEST_CASE("validate: a failing check is named with its state and object") {
     toy::instance tight{.cells = 2, .max_on = 1};
     CHECK(check(tight, "toggle(0) move(R);toggle(1)") == "S2: check power (object 0) fails");
-    CHECK_FALSE(check(tight, "toggle(0) move(R);toggle(1)", false));  // a candidate all the same
+    CHECK_FALSE(check(tight, "toggle(0) move(R);toggle(1)", false)); // a candidate all the same
     toy::instance glare{.cells = 2, .max_on = 2, .forbidden = 1};
     CHECK(check(glare, "toggle(0) move(R);toggle(1)") == "S1: check glare (object 0) fails");
     // the guard: glare of lamp 0 does not apply while lamp 0 is off.
@@ -61,8 +62,8 @@ TEST_CASE("validate: the tutorial domain") {
 TEST_CASE("validate: an action id that does not exist is refused, not read") {
     toy::instance in{.cells = 2, .max_on = 2};
     auto g = hybrid::model::lower<toy::domain>(in);
-    const std::string range = " does not exist (the problem has " + std::to_string(g.num_actions) + " actions, ids 0.." +
-                              std::to_string(g.num_actions - 1) + ")";
+    const std::string range = " does not exist (the problem has " + std::to_string(g.num_actions) +
+                              " actions, ids 0.." + std::to_string(g.num_actions - 1) + ")";
     CHECK(validate<toy::domain>(in, g, hybrid::plan{{{999999}}}) == "step 0: action id 999999" + range);
     CHECK(validate<toy::domain>(in, g, hybrid::plan{{{0}, {-1}}}) == "step 1: action id -1" + range);
     CHECK(validate<toy::domain>(in, g, hybrid::plan{{{0, 0}}}) == "step 0: toggle(0) is listed twice in one step");
@@ -73,8 +74,8 @@ TEST_CASE("validate: an action id that does not exist is refused, not read") {
 TEST_CASE("parse_plan: the inverse of canonical, empty steps included") {
     toy::instance in{.cells = 3, .max_on = 2};
     auto g = hybrid::model::lower<toy::domain>(in);
-    for (std::string text : {"move(R) toggle(0);jump(1);toggle(1)", "toggle(0);;toggle(1)", ";;", "toggle(0);", ";move(R)",
-                             "jump(0) toggle(0)"}) {
+    for (std::string text : {"move(R) toggle(0);jump(1);toggle(1)", "toggle(0);;toggle(1)", ";;", "toggle(0);",
+                             ";move(R)", "jump(0) toggle(0)"}) {
         CAPTURE(text);
         auto p = hybrid::parse_plan(g, text);
         CHECK(hybrid::canonical(g, p) == text);
@@ -87,11 +88,13 @@ TEST_CASE("parse_plan: the inverse of canonical, empty steps included") {
     CHECK(hybrid::parse_plan(g, "", 1) == hybrid::plan{{{}}});
     CHECK(hybrid::canonical(g, hybrid::plan{{{}}}).empty());
     // Spaces around names are not part of them; the ids of a step are sorted.
-    CHECK(hybrid::parse_plan(g, " toggle(0)   move(R) ; jump(1)") == hybrid::parse_plan(g, "move(R) toggle(0);jump(1)"));
-    CHECK_THROWS_WITH(hybrid::parse_plan(g, "toggle(0);fly(3) toggle(1)"), "plan step 1: no action 'fly(3)' in the problem");
+    CHECK(hybrid::parse_plan(g, " toggle(0)   move(R) ; jump(1)") ==
+          hybrid::parse_plan(g, "move(R) toggle(0);jump(1)"));
+    CHECK_THROWS_WITH(hybrid::parse_plan(g, "toggle(0);fly(3) toggle(1)"),
+                      "plan step 1: no action 'fly(3)' in the problem");
     CHECK_THROWS_WITH(hybrid::parse_plan(g, "toggle(0) toggle(0)"), "plan step 0: action 'toggle(0)' is listed twice");
     CHECK_THROWS_WITH(hybrid::parse_plan(g, "toggle(0);toggle(1)", 3), "plan: 2 steps, the makespan is 3");
-    CHECK_THROWS_AS(hybrid::parse_plan(g, "move(r)"), hybrid::input_error);  // names are case-sensitive
+    CHECK_THROWS_AS(hybrid::parse_plan(g, "move(r)"), hybrid::input_error); // names are case-sensitive
 }
 
 TEST_CASE("explain_plan: the history state by state, with the validator's verdict") {

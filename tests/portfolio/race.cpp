@@ -51,7 +51,7 @@ TEST_CASE("portfolio_configs: the base first, then the restart schedule, the pha
     std::set<std::pair<int, bool>> kinds;
     std::set<std::uint64_t> seeds;
     for (const auto& x : c) kinds.insert({static_cast<int>(x.restarts), x.default_phase}), seeds.insert(x.seed);
-    CHECK(kinds.size() == 4);  // every combination of the two restart schedules and the two phases
+    CHECK(kinds.size() == 4); // every combination of the two restart schedules and the two phases
     CHECK(seeds.size() == 4);
 }
 
@@ -63,7 +63,7 @@ TEST_CASE("portfolio: the fastest member wins, the others are stopped, on_plan i
     const auto start = clock_type::now();
     const auto raced = hybrid::solve_portfolio(
         [&](const hybrid::solve_options& o) {
-            const auto ms = o.sat.seed == 1 ? 30ms : 5000ms;  // member 1 is the fast one
+            const auto ms = o.sat.seed == 1 ? 30ms : 5000ms; // member 1 is the fast one
             auto r = fake_member(o, ms);
             if (r.stats.timed_out) ++stopped_early;
             return r;
@@ -86,8 +86,8 @@ TEST_CASE("portfolio: the caller's interrupt stops every member") {
         interrupt = true;
     });
     const auto start = clock_type::now();
-    const auto raced = hybrid::solve_portfolio([](const hybrid::solve_options& o) { return fake_member(o, 5000ms); }, opt,
-                                               hybrid::portfolio_configs(2));
+    const auto raced = hybrid::solve_portfolio([](const hybrid::solve_options& o) { return fake_member(o, 5000ms); },
+                                               opt, hybrid::portfolio_configs(2));
     stopper.join();
     CHECK(seconds_since(start) < 2.5);
     CHECK(raced.result.stats.timed_out);
@@ -103,21 +103,23 @@ TEST_CASE("portfolio: a member's error is the answer only when every member fail
         },
         {}, configs);
     CHECK(raced.winner == 1);
-    CHECK_THROWS_WITH(hybrid::solve_portfolio([](const hybrid::solve_options&) -> hybrid::solve_result {
-                          throw std::runtime_error("no member can");
-                      }, {}, configs),
-                      "no member can");
+    CHECK_THROWS_WITH(
+        hybrid::solve_portfolio(
+            [](const hybrid::solve_options&) -> hybrid::solve_result { throw std::runtime_error("no member can"); }, {},
+            configs),
+        "no member can");
     CHECK_THROWS_AS(hybrid::solve_portfolio([](const auto& o) { return fake_member(o, 1ms); },
                                             {.mode = hybrid::mode::all}, configs),
                     hybrid::usage_error);
-    CHECK_THROWS_AS(hybrid::solve_portfolio([](const auto& o) { return fake_member(o, 1ms); }, {}, {}), hybrid::usage_error);
+    CHECK_THROWS_AS(hybrid::solve_portfolio([](const auto& o) { return fake_member(o, 1ms); }, {}, {}),
+                    hybrid::usage_error);
 }
 
 TEST_CASE("portfolio: on a planner, the answers of the single configuration, and valid plans") {
     fetch::instance in;
     in.width = 4, in.height = 3;
     in.base = in.cell(0, 1), in.hand = in.cell(1, 1), in.cup = in.cell(2, 1), in.goal = in.cell(3, 1);
-    for (int horizon : {2, 7}) {  // 2: no plan that short; 7: plans exist
+    for (int horizon : {2, 7}) { // 2: no plan that short; 7: plans exist
         in.horizon = horizon;
         const hybrid::planner<fetch::domain, hybrid::Interleaved<fetch::arm_reach>> planner(in);
         const auto single = planner.solve({.mode = hybrid::mode::first});

@@ -13,7 +13,7 @@ namespace {
 
 faulty::instance with(faulty::fault f, double sleep_seconds = 0) {
     faulty::instance in;
-    in.cells = 4;  // 16 inputs: Pre's precomputation of a slow check outlasts the limit
+    in.cells = 4; // 16 inputs: Pre's precomputation of a slow check outlasts the limit
     in.horizon = 4;
     in.behaviour = f;
     in.sleep_seconds = sleep_seconds;
@@ -28,8 +28,8 @@ template <class F> auto with_spec(const std::string& spec, F&& f) {
 } // namespace
 
 TEST_CASE("a check that throws is a check_error naming the check, its input and the cause", "[reliability][faults]") {
-    for (const char* spec : {"probe=pre", "probe=int", "probe=int-la", "probe=filt", "probe=repl", "probe=repl-inc",
-                             "probe=repl-batch"}) {
+    for (const char* spec :
+         {"probe=pre", "probe=int", "probe=int-la", "probe=filt", "probe=repl", "probe=repl-inc", "probe=repl-batch"}) {
         INFO(spec);
         with_spec(spec, [&]<class P>(P*) {
             const P planner(with(faulty::fault::throws));
@@ -65,7 +65,7 @@ TEST_CASE("a slow check: the time limit holds to within one call of the check", 
             CHECK(r.stats.timed_out);
             CHECK(r.stats.time_all <= timeout + call + 0.05);
             CHECK(wall <= timeout + call + 0.05);
-            CHECK(r.stats.ll_count >= 3);  // it did run the check until the limit
+            CHECK(r.stats.ll_count >= 3); // it did run the check until the limit
         });
     }
 }

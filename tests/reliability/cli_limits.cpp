@@ -36,7 +36,8 @@ std::string temp(const std::string& name) {
 /// Runs hybrid-plan with `arguments`; with `interrupt_after` > 0, sends SIGINT then.
 outcome run(const std::string& arguments, double interrupt_after = 0) {
     const std::string out = temp("stdout.json");
-    const std::string command = std::string("exec ") + HYBRID_PLAN_TOOL + " " + arguments + " > " + out + " 2>/dev/null";
+    const std::string command =
+        std::string("exec ") + HYBRID_PLAN_TOOL + " " + arguments + " > " + out + " 2>/dev/null";
     const auto t0 = std::chrono::steady_clock::now();
     const pid_t pid = fork();
     if (pid == 0) {
@@ -67,26 +68,28 @@ std::string enlarged(const std::string& file, int side) {
     return path;
 }
 
-
 } // namespace
 
 TEST_CASE("hybrid-plan: --timeout holds within 5 % wherever the run is", "[reliability][limits][cli]") {
     const double timeout = 2;
-    const std::string big_legged = enlarged("legged/ll-01.json", 60), big_manipulation = enlarged("manipulation/rm-01.json", 60);
+    const std::string big_legged = enlarged("legged/ll-01.json", 60),
+                      big_manipulation = enlarged("manipulation/rm-01.json", 60);
     struct where {
         const char* what;
         std::string arguments;
     };
-    for (const auto& w : {where{"search (FILT enumeration)", "--instance " + instance_file("legged/ll-03.json") + " --strategy all=filt --mode all"},
-                          where{"lowering and Pre's precomputation", "--instance " + big_legged + " --strategy leg=pre --mode first"},
-                          where{"batch precomputation", "--instance " + big_manipulation + " --strategy rob=pre --mode first"}}) {
+    for (const auto& w :
+         {where{"search (FILT enumeration)",
+                "--instance " + instance_file("legged/ll-03.json") + " --strategy all=filt --mode all"},
+          where{"lowering and Pre's precomputation", "--instance " + big_legged + " --strategy leg=pre --mode first"},
+          where{"batch precomputation", "--instance " + big_manipulation + " --strategy rob=pre --mode first"}}) {
         INFO(w.what);
         const auto r = run(w.arguments + " --timeout " + std::to_string(timeout));
         CHECK(r.exit_code == 3);
         REQUIRE(r.report.is_object());
         CHECK(r.report["timed_out"] == true);
         CHECK(r.report["time_all"].get<double>() <= 1.05 * timeout);
-        CHECK(r.wall <= 1.05 * timeout + 0.1);  // the process start and exit included
+        CHECK(r.wall <= 1.05 * timeout + 0.1); // the process start and exit included
         WARN(w.what << ": stopped at " << r.report["time_all"].get<double>() << " s for --timeout " << timeout);
     }
     std::filesystem::remove(big_legged);
@@ -95,15 +98,16 @@ TEST_CASE("hybrid-plan: --timeout holds within 5 % wherever the run is", "[relia
 
 TEST_CASE("hybrid-plan: SIGINT prints the statistics and exits with 130", "[reliability][limits][cli]") {
     const std::string big_legged = enlarged("legged/ll-01.json", 60);
-    for (const std::string& arguments : {"--instance " + instance_file("legged/ll-03.json") + " --strategy all=filt --mode all",
-                                         "--instance " + big_legged + " --strategy leg=pre --mode first"}) {
+    for (const std::string& arguments :
+         {"--instance " + instance_file("legged/ll-03.json") + " --strategy all=filt --mode all",
+          "--instance " + big_legged + " --strategy leg=pre --mode first"}) {
         INFO(arguments);
         const auto r = run(arguments, 1.0);
         CHECK(r.exit_code == 130);
         REQUIRE(r.report.is_object());
         CHECK(r.report["interrupted"] == true);
         CHECK(r.report["timed_out"] == false);
-        CHECK(r.wall < 1.0 + 0.6);  // the library stops, or the watchdog after 0.5 s
+        CHECK(r.wall < 1.0 + 0.6); // the library stops, or the watchdog after 0.5 s
     }
     std::filesystem::remove(big_legged);
 }
@@ -123,7 +127,7 @@ TEST_CASE("hybrid-plan: --max-plans N gives exactly N plans when more exist", "[
     // tm-01 has 94 feasible plans (tests/data/reference/tiny/expected.json).
     for (int cap : {1, 2, 17, 93}) {
         for (const char* spec : {"all=int", "all=filt", "all=repl", "leg=pre,bal=int"}) {
-            if (std::string(spec).starts_with("leg")) continue;  // a legged spec: not for this instance
+            if (std::string(spec).starts_with("leg")) continue; // a legged spec: not for this instance
             const auto r = run("--instance " + reference_file("tiny/tm-01.json") + " --strategy " + spec +
                                " --mode all --print-plans --max-plans " + std::to_string(cap));
             INFO(spec << " --max-plans " << cap);
@@ -132,22 +136,24 @@ TEST_CASE("hybrid-plan: --max-plans N gives exactly N plans when more exist", "[
             CHECK(r.report["plan_list"].size() == static_cast<std::size_t>(cap));
         }
     }
-    const auto all = run("--instance " + reference_file("tiny/tm-01.json") + " --strategy all=int --mode all --max-plans 1000");
+    const auto all =
+        run("--instance " + reference_file("tiny/tm-01.json") + " --strategy all=int --mode all --max-plans 1000");
     CHECK(all.report["plans"] == 94);
 }
 
 TEST_CASE("hybrid-plan: a failing run leaves no partial --dimacs or --render file", "[reliability][faults][cli]") {
     const std::string cnf = temp("out.cnf"), page = temp("out.html");
     // Pre refused (input space above the limit): the run fails before anything is written.
-    const auto refused = run("--instance " + instance_file("legged/ll-01.json") + " --strategy all=pre --mode first --dimacs " +
-                             cnf + " --render " + page);
+    const auto refused = run("--instance " + instance_file("legged/ll-01.json") +
+                             " --strategy all=pre --mode first --dimacs " + cnf + " --render " + page);
     CHECK(refused.exit_code == 1);
     CHECK_FALSE(std::filesystem::exists(cnf));
     CHECK_FALSE(std::filesystem::exists(cnf + ".tmp"));
     CHECK_FALSE(std::filesystem::exists(page));
     // A directory that does not exist: an error naming the file, no temporary left.
     const std::string missing = temp("no-such-dir") + "/out.cnf";
-    const auto unwritable = run("--instance " + reference_file("tiny/tl-01.json") + " --strategy all=int --mode first --dimacs " + missing);
+    const auto unwritable =
+        run("--instance " + reference_file("tiny/tl-01.json") + " --strategy all=int --mode first --dimacs " + missing);
     CHECK(unwritable.exit_code == 1);
     CHECK_FALSE(std::filesystem::exists(missing + ".tmp"));
     // Stopped by the watchdog while the big instance is lowered: no CNF either.

@@ -18,8 +18,9 @@ TEST_CASE("strategy spec errors name the offending part", "[reliability][errors]
     CHECK_THROWS_WITH(hybrid::parse_strategy_spec("=int", checks), Equals("'=int' is not CHECK=STRATEGY"));
     CHECK_THROWS_WITH(hybrid::parse_strategy_spec("leg=", checks), Equals("'leg=' is not CHECK=STRATEGY"));
     CHECK_THROWS_WITH(hybrid::parse_strategy_spec("leg=int,", checks), Equals("'' is not CHECK=STRATEGY"));
-    CHECK_THROWS_WITH(hybrid::parse_strategy_spec("leg=fast", checks),
-                      Equals("unknown strategy 'fast' (known: none, pre, int, int-la, filt, repl, repl-inc, repl-batch)"));
+    CHECK_THROWS_WITH(
+        hybrid::parse_strategy_spec("leg=fast", checks),
+        Equals("unknown strategy 'fast' (known: none, pre, int, int-la, filt, repl, repl-inc, repl-batch)"));
     CHECK_THROWS_WITH(hybrid::parse_strategy_spec("arm=int", checks),
                       Equals("the domain has no check 'arm' (its checks: leg, bal)"));
     CHECK_THROWS_WITH(hybrid::parse_strategy_spec("leg=int,leg=pre", checks),
@@ -40,7 +41,7 @@ TEST_CASE("strategy spec errors name the offending part", "[reliability][errors]
 }
 
 TEST_CASE("with_planner refuses a choice list of the wrong length", "[reliability][errors]") {
-    CHECK_THROWS_MATCHES(hybrid::with_planner<toy::domain>({hybrid::strategy_choice{}}, []<class P>(P*) {}),
-                         hybrid::usage_error,
-                         Catch::Matchers::Message("with_planner: one strategy choice per check of the domain is needed"));
+    CHECK_THROWS_MATCHES(
+        hybrid::with_planner<toy::domain>({hybrid::strategy_choice{}}, []<class P>(P*) {}), hybrid::usage_error,
+        Catch::Matchers::Message("with_planner: one strategy choice per check of the domain is needed"));
 }

@@ -16,8 +16,8 @@ enum class fault { none, throws, flips, sleeps };
 
 struct instance : toy::instance {
     fault behaviour = fault::none;
-    double sleep_seconds = 0;  ///< fault::sleeps: per call
-    mutable std::map<std::vector<int>, int> calls;  ///< fault::flips: per input, the answer alternates
+    double sleep_seconds = 0;                      ///< fault::sleeps: per call
+    mutable std::map<std::vector<int>, int> calls; ///< fault::flips: per input, the answer alternates
 };
 
 /// Reads every lamp, like toy's power check; passes unless its fault says otherwise.
@@ -31,9 +31,13 @@ struct probe {
         case fault::throws:
             if (v[0] == 1) throw std::runtime_error("probe sensor offline");
             return true;
-        case fault::flips: return in.calls[std::vector<int>(v.begin(), v.end())]++ % 2 == 0;
-        case fault::sleeps: std::this_thread::sleep_for(std::chrono::duration<double>(in.sleep_seconds)); return true;
-        case fault::none: return true;
+        case fault::flips:
+            return in.calls[std::vector<int>(v.begin(), v.end())]++ % 2 == 0;
+        case fault::sleeps:
+            std::this_thread::sleep_for(std::chrono::duration<double>(in.sleep_seconds));
+            return true;
+        case fault::none:
+            return true;
         }
         return true;
     }

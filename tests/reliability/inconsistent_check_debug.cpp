@@ -17,8 +17,9 @@ TEST_CASE("debug builds: a check with two answers for one input is a check_error
         const auto choices = hybrid::parse_strategy_spec(spec, hybrid::check_names<faulty::domain>());
         hybrid::with_planner<faulty::domain>(choices, [&]<class P>(P*) {
             const P planner(in);
-            REQUIRE_THROWS_WITH(planner.solve({.mode = hybrid::mode::all}),
-                                Catch::StartsWith("check 'probe' gave two different answers for object 0, input (on(0)="));
+            REQUIRE_THROWS_WITH(
+                planner.solve({.mode = hybrid::mode::all}),
+                Catch::StartsWith("check 'probe' gave two different answers for object 0, input (on(0)="));
         });
     }
 }
@@ -29,7 +30,7 @@ TEST_CASE("debug builds: a consistent check passes the recomputation", "[reliabi
     const auto choices = hybrid::parse_strategy_spec("probe=int", hybrid::check_names<faulty::domain>());
     hybrid::with_planner<faulty::domain>(choices, [&]<class P>(P*) {
         const auto r = P(in).solve({.mode = hybrid::mode::all});
-        CHECK(r.stats.checks[0].cache_hits >= 64);  // the recomputation did run
+        CHECK(r.stats.checks[0].cache_hits >= 64); // the recomputation did run
         CHECK(r.stats.plans > 0);
     });
 }

@@ -24,9 +24,8 @@ namespace reliability {
 
 /// Keeps the states on which every ground check of a kind in `checked` passes.
 template <class D>
-std::function<bool(const hybrid::model::state&)> passes(const typename D::instance& in,
-                                                        const hybrid::model::ground_problem& g,
-                                                        std::vector<bool> checked) {
+std::function<bool(const hybrid::model::state&)>
+passes(const typename D::instance& in, const hybrid::model::ground_problem& g, std::vector<bool> checked) {
     return [&in, &g, checked](const hybrid::model::state& s) {
         std::vector<int> values;
         for (const auto& c : g.checks) {
@@ -61,7 +60,7 @@ void every_spec_agrees_with_enumeration(std::uint64_t seed, int wanted, Generate
             std::vector<hybrid::strategy_choice> choices;
             try {
                 choices = hybrid::parse_strategy_spec(spec, names);
-            } catch (const hybrid::input_error& e) {  // two Replan modes: refused by design
+            } catch (const hybrid::input_error& e) { // two Replan modes: refused by design
                 REQUIRE_THAT(e.what(), Catch::Contains("must use the same mode"));
                 continue;
             }
@@ -76,7 +75,7 @@ void every_spec_agrees_with_enumeration(std::uint64_t seed, int wanted, Generate
                 hybrid::solve_result r;
                 try {
                     r = planner->solve({.mode = hybrid::mode::all, .max_plans = 100000, .timeout = 60});
-                } catch (const hybrid::usage_error& e) {  // Pre on a space above pre_limit: refused by design
+                } catch (const hybrid::usage_error& e) { // Pre on a space above pre_limit: refused by design
                     REQUIRE_THAT(e.what(), Catch::Contains("more than the limit of"));
                     refused = true;
                     return;
@@ -87,7 +86,7 @@ void every_spec_agrees_with_enumeration(std::uint64_t seed, int wanted, Generate
                     REQUIRE_FALSE(planner->validate(p, false));
                     plans.insert(hybrid::canonical(planner->problem(), p));
                 }
-                REQUIRE(plans.size() == r.plans.size());  // no plan twice
+                REQUIRE(plans.size() == r.plans.size()); // no plan twice
             }();
             if (refused) continue;
             INFO("spec " << spec);
@@ -97,7 +96,7 @@ void every_spec_agrees_with_enumeration(std::uint64_t seed, int wanted, Generate
         }
     }
     REQUIRE(valid == wanted);
-    CHECK(compared >= 40 * wanted);  // most specs plan (the refused ones are the exception)
+    CHECK(compared >= 40 * wanted); // most specs plan (the refused ones are the exception)
     CHECK(with_plans > 0);
 }
 

@@ -12,10 +12,15 @@ TEST_CASE("legged: all 64 strategy specs give the enumerated plans on random tin
         [](std::mt19937_64& rng) {
             const int width = 4 + static_cast<int>(rng() % 2), height = 4;
             nlohmann::json blocked = nlohmann::json::array(), legs = nlohmann::json::array();
-            for (int i = static_cast<int>(rng() % 3); i > 0; --i) blocked.push_back(reliability::random_cell(rng, width, height));
+            for (int i = static_cast<int>(rng() % 3); i > 0; --i)
+                blocked.push_back(reliability::random_cell(rng, width, height));
             for (int i = 0; i < 4; ++i) legs.push_back(reliability::random_cell(rng, width, height));
-            return nlohmann::json{{"domain", "legged"}, {"width", width}, {"height", height}, {"blocked", blocked},
-                                  {"legs", legs}, {"cm", reliability::random_cell(rng, width, height)},
+            return nlohmann::json{{"domain", "legged"},
+                                  {"width", width},
+                                  {"height", height},
+                                  {"blocked", blocked},
+                                  {"legs", legs},
+                                  {"cm", reliability::random_cell(rng, width, height)},
                                   {"goal", reliability::random_cell(rng, width, height)},
                                   {"horizon", 1 + static_cast<int>(rng() % 3)}};
         },

@@ -25,13 +25,16 @@ TEST_CASE("manipulation: all 64 strategy specs give the enumerated plans on rand
                 obstacles.push_back({{"p", {0.05 * (rng() % 8), 0.05 * (rng() % 8), 0.0}},
                                      {"q", {0.05 * (rng() % 8), 0.05 * (rng() % 8), 0.3}},
                                      {"radius", 0.02}});
-            return nlohmann::json{
-                {"domain", "manipulation"}, {"width", width}, {"height", height}, {"blocked", blocked},
-                {"robots",
-                 {{{"shoulder", {-0.3, 0.15, 0.35}}, {"ee", random_cell(rng, width, height)}},
-                  {{"shoulder", {0.7, 0.15, 0.35}}, {"ee", random_cell(rng, width, height)}}}},
-                {"rods", {{{"cells", cells}, {"goal", goal}}}}, {"obstacles", obstacles},
-                {"horizon", 2 + static_cast<int>(rng() % 3)}};
+            return nlohmann::json{{"domain", "manipulation"},
+                                  {"width", width},
+                                  {"height", height},
+                                  {"blocked", blocked},
+                                  {"robots",
+                                   {{{"shoulder", {-0.3, 0.15, 0.35}}, {"ee", random_cell(rng, width, height)}},
+                                    {{"shoulder", {0.7, 0.15, 0.35}}, {"ee", random_cell(rng, width, height)}}}},
+                                  {"rods", {{{"cells", cells}, {"goal", goal}}}},
+                                  {"obstacles", obstacles},
+                                  {"horizon", 2 + static_cast<int>(rng() % 3)}};
         },
         manipulation::parse_instance);
 }

@@ -93,7 +93,7 @@ TEST_CASE("incremental solves under assumptions agree with an exhaustive check a
                 cores += !s.failed_assumptions().empty();
                 ++unsat;
             }
-            if (!s.okay()) break;  // unsat without assumptions stays unsat
+            if (!s.okay()) break; // unsat without assumptions stays unsat
         }
         if (round % 4 == 0) {
             const int expected = exhaustive_sat(f, n, assumptions) ? 10 : 20;
@@ -107,8 +107,10 @@ TEST_CASE("incremental solves under assumptions agree with an exhaustive check a
             }
         }
     }
-    if (minisat_missing) WARN("minisat is not installed: the answers were not cross-checked with it");
-    else CHECK(minisat_checked == 100);
+    if (minisat_missing)
+        WARN("minisat is not installed: the answers were not cross-checked with it");
+    else
+        CHECK(minisat_checked == 100);
     CHECK(sat > 200);
     CHECK(unsat > 200);
     CHECK(cores > 20);

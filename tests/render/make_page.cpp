@@ -30,9 +30,10 @@ int main(int argc, char** argv) try {
     const auto domain = nlohmann::json::parse(file, nullptr, false).value("domain", "");
     if (domain == "manipulation")
         return plan_and_render<manipulation::domain, hybrid::Interleaved<manipulation::robots_check>,
-                               hybrid::Interleaved<manipulation::payload_check>>(manipulation::load_instance(path), argv[2]);
-    return plan_and_render<legged::domain, hybrid::Interleaved<legged::leg_reach>, hybrid::Interleaved<legged::balance>>(
-        legged::load_instance(path), argv[2]);
+                               hybrid::Interleaved<manipulation::payload_check>>(manipulation::load_instance(path),
+                                                                                 argv[2]);
+    return plan_and_render<legged::domain, hybrid::Interleaved<legged::leg_reach>,
+                           hybrid::Interleaved<legged::balance>>(legged::load_instance(path), argv[2]);
 } catch (const std::exception& e) {
     std::cerr << "render_make_page: " << e.what() << '\n';
     return 1;

@@ -51,7 +51,8 @@ std::string read_text(const fs::path& p) {
 
 TEST_CASE("legged: one frame per state, legs and CM where the history puts them") {
     const auto in = legged::load_instance(instance_file("legged/ll-01.json"));
-    hybrid::planner<legged::domain, hybrid::Interleaved<legged::leg_reach>, hybrid::Interleaved<legged::balance>> planner(in);
+    hybrid::planner<legged::domain, hybrid::Interleaved<legged::leg_reach>, hybrid::Interleaved<legged::balance>>
+        planner(in);
     const auto result = planner.solve({.mode = hybrid::mode::first});
     REQUIRE(result.plans.size() == 1);
     const auto& p = result.plans.front();
@@ -59,7 +60,8 @@ TEST_CASE("legged: one frame per state, legs and CM where the history puts them"
 
     REQUIRE(sc.frames.size() == p.steps.size() + 1);
     CHECK(sc.frames[0].caption == "state 0 of " + std::to_string(p.steps.size()) + " \u2014 initial state");
-    CHECK(sc.frames[1].caption.find(hybrid::canonical(planner.problem(), hybrid::plan{{p.steps[0]}})) != std::string::npos);
+    CHECK(sc.frames[1].caption.find(hybrid::canonical(planner.problem(), hybrid::plan{{p.steps[0]}})) !=
+          std::string::npos);
 
     // S0: the four legs grounded at their initial cells, the CM on its cell.
     const auto legs = with_style(sc.frames[0], "leg grounded");
@@ -71,13 +73,14 @@ TEST_CASE("legged: one frame per state, legs and CM where the history puts them"
     // S_n: the CM on the goal.
     CHECK(same_point(with_style(sc.frames.back(), "cm")[0]->points[0], {double(in.goal.x), double(in.goal.y)}));
     // A lifted leg is drawn as such: the plan lifts a leg somewhere.
-    CHECK(std::any_of(sc.frames.begin(), sc.frames.end(), [](const frame& f) { return !with_style(f, "leg lifted").empty(); }));
+    CHECK(std::any_of(sc.frames.begin(), sc.frames.end(),
+                      [](const frame& f) { return !with_style(f, "leg lifted").empty(); }));
     // A feasible plan is balanced in every state: a green support polygon each time.
     CHECK_FALSE(shows_a_failure(sc));
     for (const auto& f : sc.frames) CHECK(with_style(f, "support").size() == 1);
     // Blocked cells are in the background.
-    CHECK(std::count_if(sc.background.begin(), sc.background.end(), [](const shape& s) { return s.style == "blocked"; }) ==
-          static_cast<long>(in.blocked.size()));
+    CHECK(std::count_if(sc.background.begin(), sc.background.end(),
+                        [](const shape& s) { return s.style == "blocked"; }) == static_cast<long>(in.blocked.size()));
 }
 
 TEST_CASE("legged: the candidates that fail a check show the failure, the feasible ones never do") {
@@ -119,18 +122,19 @@ TEST_CASE("manipulation: arms from shoulder through the elbow-up elbow to the en
                 CHECK(std::abs((e.x - s.x) * (h.y - s.y) - (e.y - s.y) * (h.x - s.x)) < 1e-9);
             }
     }
-    CHECK(failing == static_cast<int>(candidates.plans.size()) - 94);  // tiny/expected.json: 94 of them are feasible
+    CHECK(failing == static_cast<int>(candidates.plans.size()) - 94); // tiny/expected.json: 94 of them are feasible
 }
 
 TEST_CASE("the page is self-contained, with one frame per state") {
     const auto in = manipulation::load_instance(reference_file("tiny/tm-02.json"));
-    hybrid::planner<manipulation::domain, hybrid::Pre<manipulation::robots_check>, hybrid::Pre<manipulation::payload_check>>
+    hybrid::planner<manipulation::domain, hybrid::Pre<manipulation::robots_check>,
+                    hybrid::Pre<manipulation::payload_check>>
         planner(in);
     const auto p = planner.solve({.mode = hybrid::mode::first}).plans.at(0);
     const std::string page = render_html(in, planner.problem(), p);
     CHECK(count_of(page, "<g class=\"frame\"") == p.steps.size() + 1);
     CHECK(count_of(page, "visibility=\"visible\"") == 1);
-    CHECK(count_of(page, "http") == count_of(page, "http://www.w3.org/2000/svg"));  // no link but the SVG namespace
+    CHECK(count_of(page, "http") == count_of(page, "http://www.w3.org/2000/svg")); // no link but the SVG namespace
     CHECK(count_of(page, " src=") == 0);
     CHECK(count_of(page, "<script>") == 1);
     const auto frames = render_svg_frames(in, planner.problem(), p);
@@ -171,5 +175,6 @@ TEST_CASE("a plan the simulator refuses is an error naming why") {
     const auto in = legged::load_instance(reference_file("tiny/tl-01.json"));
     hybrid::planner<legged::domain> planner(in);
     hybrid::plan empty_step{{{}, {}}};
-    CHECK_THROWS_WITH(render_html(in, planner.problem(), empty_step), Catch::Contains("step 0: the step has no action"));
+    CHECK_THROWS_WITH(render_html(in, planner.problem(), empty_step),
+                      Catch::Contains("step 0: the step has no action"));
 }

@@ -61,7 +61,8 @@ outcome solve(const typename D::instance& in, const model::ground_problem& g, co
     outcome out{{}, {}, r.stats};
     for (const auto& p : r.plans) {
         out.plans.push_back(canonical(g, p));
-        if (auto why = model::validate<D>(in, g, p, spec != "all=none")) out.invalid.push_back(out.plans.back() + ": " + *why);
+        if (auto why = model::validate<D>(in, g, p, spec != "all=none"))
+            out.invalid.push_back(out.plans.back() + ": " + *why);
     }
     return out;
 }
@@ -76,7 +77,8 @@ outcome solve_sat(const typename D::instance& in, const model::ground_problem& g
     outcome out{{}, {}, r.stats};
     for (const auto& p : r.plans) {
         out.plans.push_back(canonical(g, p));
-        if (auto why = model::validate<D>(in, g, p, spec != "all=none")) out.invalid.push_back(out.plans.back() + ": " + *why);
+        if (auto why = model::validate<D>(in, g, p, spec != "all=none"))
+            out.invalid.push_back(out.plans.back() + ": " + *why);
     }
     return out;
 }
@@ -102,23 +104,27 @@ void agree(const typename D::instance& in, const std::string& spec, mode m, int 
     }
 }
 
-template <class D, class Load> void reference_counts(Load load, const std::string& folder, const std::string& domain,
-                                                     const std::vector<std::string>& specs, bool with_sat) {
+template <class D, class Load>
+void reference_counts(Load load, const std::string& folder, const std::string& domain,
+                      const std::vector<std::string>& specs, bool with_sat) {
     for (const auto& file : test_support::instance_files(folder, domain)) {
         const auto in = load(file);
         const auto ref = test_support::expected(file);
         const int n = ref.at("horizon").get<int>();
         const auto g = model::lower<D>(in);
         CAPTURE(file);
-        auto r = solve<D, search::states::state_engine<D>>(in, g, "all=int", {.mode = mode::all, .max_plans = 10000}, n);
+        auto r =
+            solve<D, search::states::state_engine<D>>(in, g, "all=int", {.mode = mode::all, .max_plans = 10000}, n);
         CHECK(r.invalid.empty());
-        if (ref.at("capped").get<bool>()) CHECK(r.plans.size() == 10000);
+        if (ref.at("capped").get<bool>())
+            CHECK(r.plans.size() == 10000);
         else {
             CHECK(r.plans.size() == ref.at("plans").get<std::uint64_t>());
             CHECK(r.stats.path_count == std::to_string(ref.at("plans").get<std::uint64_t>()));
         }
         if (ref.contains("candidates") && ref.at("candidates").is_number()) {
-            auto c = solve<D, search::states::state_engine<D>>(in, g, "all=none", {.mode = mode::all, .max_plans = 1}, n);
+            auto c =
+                solve<D, search::states::state_engine<D>>(in, g, "all=none", {.mode = mode::all, .max_plans = 1}, n);
             CHECK(c.stats.path_count == std::to_string(ref.at("candidates").get<std::uint64_t>()));
         }
         if (with_sat)
@@ -129,10 +135,10 @@ template <class D, class Load> void reference_counts(Load load, const std::strin
     }
 }
 
-const std::vector<std::string> legged_specs = {"all=none", "all=int", "leg=pre,bal=int", "all=filt", "all=repl",
-                                               "leg=int,bal=repl-batch", "leg=filt,bal=int"};
-const std::vector<std::string> manipulation_specs = {"all=none", "all=int", "all=pre", "all=filt", "all=repl",
-                                                     "rob=pre,pay=repl-inc", "rob=int,pay=filt"};
+const std::vector<std::string> legged_specs = {
+    "all=none", "all=int", "leg=pre,bal=int", "all=filt", "all=repl", "leg=int,bal=repl-batch", "leg=filt,bal=int"};
+const std::vector<std::string> manipulation_specs = {
+    "all=none", "all=int", "all=pre", "all=filt", "all=repl", "rob=pre,pay=repl-inc", "rob=int,pay=filt"};
 
 } // namespace
 
@@ -145,12 +151,14 @@ TEST_CASE("search/states: the tiny instances, every strategy, as the SAT search"
 TEST_CASE("search/states: the slack instances, Interleaved and Pre, as the SAT search") {
     reference_counts<legged::domain>(legged::load_instance, test_support::instance_file("legged/slack"), "legged",
                                      {"all=int", "leg=pre,bal=int"}, true);
-    reference_counts<manipulation::domain>(manipulation::load_instance, test_support::instance_file("manipulation/slack"),
-                                           "manipulation", {"all=int", "all=pre"}, true);
+    reference_counts<manipulation::domain>(manipulation::load_instance,
+                                           test_support::instance_file("manipulation/slack"), "manipulation",
+                                           {"all=int", "all=pre"}, true);
 }
 
 TEST_CASE("search/states: the public instances give the reference counts", "[.slow][slow]") {
-    reference_counts<legged::domain>(legged::load_instance, test_support::instance_file("legged/"), "legged", {}, false);
+    reference_counts<legged::domain>(legged::load_instance, test_support::instance_file("legged/"), "legged", {},
+                                     false);
     reference_counts<manipulation::domain>(manipulation::load_instance, test_support::instance_file("manipulation/"),
                                            "manipulation", {}, false);
 }
@@ -177,14 +185,18 @@ TEST_CASE("search/states: random toy instances give BFS's counts, with and witho
             return true;
         };
         const std::uint64_t candidates = model::count_plans(g, n), plans = model::count_plans(g, n, passes);
-        for (std::string spec : {"all=none", "all=int", "all=pre", "all=filt", "all=repl", "power=int,glare=repl-batch"}) {
+        for (std::string spec :
+             {"all=none", "all=int", "all=pre", "all=filt", "all=repl", "power=int,glare=repl-batch"}) {
             CAPTURE(spec);
-            auto r = solve<toy::domain, search::states::state_engine<toy::domain>>(in, g, spec, {.mode = mode::all, .max_plans = 100000}, n);
+            auto r = solve<toy::domain, search::states::state_engine<toy::domain>>(
+                in, g, spec, {.mode = mode::all, .max_plans = 100000}, n);
             CHECK(r.invalid.empty());
             CHECK(r.plans.size() == (spec == "all=none" ? candidates : plans));
             CHECK(r.set().size() == r.plans.size());
-            if (spec == "all=none" || spec == "all=int" || spec == "all=pre") CHECK(r.stats.path_count == std::to_string(r.plans.size()));
-            auto f = solve<toy::domain, search::states::state_engine<toy::domain>>(in, g, spec, {.mode = mode::first}, n);
+            if (spec == "all=none" || spec == "all=int" || spec == "all=pre")
+                CHECK(r.stats.path_count == std::to_string(r.plans.size()));
+            auto f =
+                solve<toy::domain, search::states::state_engine<toy::domain>>(in, g, spec, {.mode = mode::first}, n);
             CHECK(f.plans.size() == ((spec == "all=none" ? candidates : plans) > 0 ? 1u : 0u));
             CHECK(f.invalid.empty());
         }
@@ -241,7 +253,8 @@ TEST_CASE("search/states: a layer limit stops the search with partial statistics
 TEST_CASE("search/states: a planner with the state-space search template") {
     const auto in = legged::load_instance(test_support::instance_file("legged/ll-01.json"));
     using sat_planner = planner<legged::domain, Pre<legged::leg_reach>, Interleaved<legged::balance>>;
-    using states_planner = planner<legged::domain, search::state_space, Pre<legged::leg_reach>, Interleaved<legged::balance>>;
+    using states_planner =
+        planner<legged::domain, search::state_space, Pre<legged::leg_reach>, Interleaved<legged::balance>>;
     static_assert(std::is_same_v<states_planner::search_type, search::state_space>);
     const auto a = sat_planner(in).solve({.mode = mode::all});
     const states_planner p(in);

@@ -19,7 +19,7 @@ using test_support::check_all_combinations;
 using test_support::expected;
 
 TEST_CASE("every combination on the toy domain") {
-    toy::instance in{.cells = 3, .horizon = 5, .max_on = 3, .forbidden = 1};  // glare fails, power passes
+    toy::instance in{.cells = 3, .horizon = 5, .max_on = 3, .forbidden = 1}; // glare fails, power passes
     auto g = hybrid::model::lower<toy::domain>(in);
     auto [feasible, candidates] = check_all_combinations<toy::domain>(in);
     CHECK(candidates == hybrid::model::count_plans(g, in.horizon));
@@ -60,11 +60,13 @@ void check_tiny_legged(const std::string& f) {
 // tl-01 and tl-03 (tens of candidates) run by default; the others (hundreds
 // of candidates, and Pre on a 4x4 L_bal space of 2^24 inputs) take minutes.
 TEST_CASE("every combination on the tiny legged instances tl-01, tl-03") {
-    for (const char* name : {"tl-01", "tl-03"}) check_tiny_legged(test_support::reference_file(std::string("tiny/") + name + ".json"));
+    for (const char* name : {"tl-01", "tl-03"})
+        check_tiny_legged(test_support::reference_file(std::string("tiny/") + name + ".json"));
 }
 
 TEST_CASE("every combination on the tiny legged instances tl-02, tl-04, tl-05", "[.slow]") {
-    for (const char* name : {"tl-02", "tl-04", "tl-05"}) check_tiny_legged(test_support::reference_file(std::string("tiny/") + name + ".json"));
+    for (const char* name : {"tl-02", "tl-04", "tl-05"})
+        check_tiny_legged(test_support::reference_file(std::string("tiny/") + name + ".json"));
 }
 
 TEST_CASE("every combination on the tiny manipulation instances") {

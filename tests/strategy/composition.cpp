@@ -34,7 +34,8 @@ static_assert(std::is_same_v<solver_of<Interleaved<toy::power>>, checking_solver
 static_assert(std::is_same_v<solver_of<Pre<toy::power>, Interleaved<toy::glare, lookahead::on>>, checking_solver>);
 static_assert(!engine_of<Interleaved<toy::power>>::vets_candidates && !engine_of<Interleaved<toy::power>>::prepares);
 // Filter and Replan: a post-check, and no propagator.
-static_assert(std::is_same_v<solver_of<Filter<toy::power>>, plain_solver> && engine_of<Filter<toy::power>>::vets_candidates);
+static_assert(std::is_same_v<solver_of<Filter<toy::power>>, plain_solver> &&
+              engine_of<Filter<toy::power>>::vets_candidates);
 static_assert(std::is_same_v<solver_of<Replan<toy::glare, replan_mode::incremental>>, plain_solver>);
 static_assert(engine_of<Replan<toy::glare>, Filter<toy::power>>::vets_candidates);
 static_assert(engine_of<Interleaved<toy::power>, Filter<toy::glare>>::vets_candidates &&
@@ -44,10 +45,12 @@ static_assert(engine_of<policies::FilterThenReplan<toy::power, 2>>::vets_candida
               !engine_of<policies::FilterThenReplan<toy::power, 2>>::interleaves);
 // The search template is the SAT one unless another is given.
 static_assert(std::is_same_v<planner<toy::domain, Pre<toy::power>>::search_type, search::sat>);
-static_assert(std::is_same_v<planner<toy::domain, search::sat, Pre<toy::power>>::engine_type, engine_of<Pre<toy::power>>>);
+static_assert(
+    std::is_same_v<planner<toy::domain, search::sat, Pre<toy::power>>::engine_type, engine_of<Pre<toy::power>>>);
 
 TEST_CASE("the planner's strategy table describes its composition") {
-    auto t = planner<toy::domain, Interleaved<toy::glare, lookahead::on>, policies::FilterThenReplan<toy::power>>::strategies();
+    auto t = planner<toy::domain, Interleaved<toy::glare, lookahead::on>,
+                     policies::FilterThenReplan<toy::power>>::strategies();
     REQUIRE(t.kinds.size() == 2);
     CHECK(t.kinds[1] == strategy_kind::interleaved);
     CHECK(t.lookahead[1]);
@@ -60,7 +63,8 @@ TEST_CASE("a policy written outside the library: Filter, then Replan after k ref
     const auto reference = test_support::run_spec<toy::domain>(in, "all=int", all);
     REQUIRE(reference.stats.plans > 0);
 
-    using patient = planner<toy::domain, policies::FilterThenReplan<toy::power, 3>, policies::FilterThenReplan<toy::glare, 3>>;
+    using patient =
+        planner<toy::domain, policies::FilterThenReplan<toy::power, 3>, policies::FilterThenReplan<toy::glare, 3>>;
     patient p(in);
     auto r = p.solve(all);
     std::set<std::string> plans;
@@ -80,7 +84,8 @@ TEST_CASE("a policy written outside the library: Filter, then Replan after k ref
 
     // Patience larger than every refutation: exactly Filter's run.
     auto f = planner<toy::domain, policies::FilterThenReplan<toy::power, 1000000>,
-                     policies::FilterThenReplan<toy::glare, 1000000>>(in).solve(all);
+                     policies::FilterThenReplan<toy::glare, 1000000>>(in)
+                 .solve(all);
     CHECK(f.stats.infeasible_all == filt.stats.infeasible_all);
     CHECK(f.stats.restarts == 0);
 }
@@ -89,7 +94,7 @@ TEST_CASE("a failing initial state is reported and nothing is searched") {
     toy::instance in{.cells = 3, .start = 1, .horizon = 5, .max_on = 2, .forbidden = 1};
     // glare applies only while lamp 0 is on: no lamp is on in S0, so S0 passes.
     CHECK_FALSE(planner<toy::domain, Pre<toy::glare>>(in).solve().initial_state_refutation);
-    in.max_on = -1;  // power fails on S0, every lamp off
+    in.max_on = -1; // power fails on S0, every lamp off
     for (const auto& spec : {"power=pre", "power=int", "power=filt", "power=repl"}) {
         CAPTURE(spec);
         const auto r = make_planner<toy::domain>(in, parse_strategy_spec(spec, check_names<toy::domain>()))

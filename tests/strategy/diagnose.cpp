@@ -19,7 +19,7 @@ template <class D> int smallest_by_bfs(const typename D::instance& in, int bound
 } // namespace
 
 TEST_CASE("diagnose: an initial state that fails a check") {
-    toy::instance in{.cells = 3, .horizon = 5, .max_on = -1};  // power fails with no lamp on: S0 already
+    toy::instance in{.cells = 3, .horizon = 5, .max_on = -1}; // power fails with no lamp on: S0 already
     hybrid::planner<toy::domain, hybrid::Interleaved<toy::power>, hybrid::Interleaved<toy::glare>> planner(in);
     REQUIRE(planner.solve({.mode = hybrid::mode::first}).stats.plans == 0);
     auto r = hybrid::diagnose<toy::domain>(in, planner.problem(), {}, in.horizon, 6);
@@ -33,9 +33,10 @@ TEST_CASE("diagnose: an initial state that fails a check") {
     CHECK(hybrid::model::count_plans(planner.problem(), in.horizon) > 0);
     CHECK_FALSE(r.smallest_makespan);
     CHECK(smallest_by_bfs<toy::domain>(in, 6) == -1);
-    CHECK(hybrid::describe(r) == "the initial state fails check power (object 0) on !on(0) !on(1) !on(2): no plan at any makespan\n"
-                                 "the problem without checks has a plan at makespan 5\n"
-                                 "no feasible plan at any makespan up to 6\n");
+    CHECK(hybrid::describe(r) ==
+          "the initial state fails check power (object 0) on !on(0) !on(1) !on(2): no plan at any makespan\n"
+          "the problem without checks has a plan at makespan 5\n"
+          "no feasible plan at any makespan up to 6\n");
 }
 
 TEST_CASE("diagnose: a per-object check with a guard on S0") {

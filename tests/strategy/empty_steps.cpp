@@ -25,7 +25,7 @@ struct no_step_rules {
     static void goal(auto& g) { fetch::domain::goal(g); }
 };
 
-fetch::instance readme_instance() {  // the README's and the tutorial's
+fetch::instance readme_instance() { // the README's and the tutorial's
     fetch::instance in;
     in.width = 4, in.height = 3;
     in.base = in.cell(0, 1), in.hand = in.cell(1, 1), in.cup = in.cell(2, 1), in.goal = in.cell(3, 1);
@@ -53,7 +53,7 @@ TEST_CASE("empty steps: Interleaved's plans with at most one action per step are
         refused += planner.validate(p).has_value();
     }
     CHECK(refused == 0);
-    CHECK(with_empty > 0);  // the no-op steps are there, and accepted
+    CHECK(with_empty > 0); // the no-op steps are there, and accepted
     const auto& g = planner.problem();
     CHECK(r.plans.size() ==
           hybrid::model::count_plans(g, in.horizon, test_support::passes_checks<at_most_one_per_step>(in, g)));

@@ -14,9 +14,9 @@
 #include "support/toy_planners.hpp"
 
 using namespace hybrid;
-using test_support::run_spec;
 using test_support::instance_file;
 using test_support::reference_file;
+using test_support::run_spec;
 
 namespace {
 const std::vector<std::string> post_checked = {"all=filt", "all=repl", "all=repl-inc", "all=repl-batch"};
@@ -32,8 +32,8 @@ template <class D> std::uint64_t check_refutations(const typename D::instance& i
         solve_options opt{.mode = mode::all};
         opt.on_refuted = [&](const plan& p, const std::vector<refutation>& why) {
             ++refuted;
-            CHECK_FALSE(planner.validate(p, false));  // a candidate
-            CHECK(planner.validate(p).has_value());    // but not feasible
+            CHECK_FALSE(planner.validate(p, false)); // a candidate
+            CHECK(planner.validate(p).has_value());  // but not feasible
             REQUIRE_FALSE(why.empty());
             std::vector<model::state> history;
             REQUIRE_FALSE(model::simulator(g).run(p, history));
@@ -86,9 +86,9 @@ TEST_CASE("a check that throws stops the run with a check_error naming the check
 }
 
 TEST_CASE("FIRST returns exactly one plan; ALL stops at max_plans exactly") {
-    auto in = manipulation::load_instance(reference_file("tiny/tm-01.json"));  // 94 feasible plans
-    for (const char* spec : {"all=pre", "all=int", "all=int-la", "all=filt", "all=repl", "all=repl-inc", "all=repl-batch",
-                             "rob=pre,pay=int", "rob=filt,pay=repl"}) {
+    auto in = manipulation::load_instance(reference_file("tiny/tm-01.json")); // 94 feasible plans
+    for (const char* spec : {"all=pre", "all=int", "all=int-la", "all=filt", "all=repl", "all=repl-inc",
+                             "all=repl-batch", "rob=pre,pay=int", "rob=filt,pay=repl"}) {
         CAPTURE(spec);
         auto first = run_spec<manipulation::domain>(in, spec, {.mode = mode::first});
         CHECK(first.plans.size() == 1);
@@ -102,8 +102,8 @@ TEST_CASE("FIRST returns exactly one plan; ALL stops at max_plans exactly") {
             CHECK(all.invalid.empty());
         }
     }
-    auto none = run_spec<manipulation::domain>(manipulation::load_instance(reference_file("tiny/tm-02.json")), "all=int",
-                                               {.mode = mode::first, .makespan = 1});
+    auto none = run_spec<manipulation::domain>(manipulation::load_instance(reference_file("tiny/tm-02.json")),
+                                               "all=int", {.mode = mode::first, .makespan = 1});
     CHECK(none.plans.empty());
     CHECK(none.stats.time_first == -1);
 }

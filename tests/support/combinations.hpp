@@ -23,8 +23,8 @@ inline unsigned checked_mask(const std::vector<hybrid::strategy_choice>& c) {
 /// Runs every combination with ALL; checks the properties; returns the
 /// feasible count with every check on, and the candidates (every check off).
 template <class D>
-std::pair<std::uint64_t, std::uint64_t> check_all_combinations(const typename D::instance& in,
-                                                               hybrid::solve_options opt = {.mode = hybrid::mode::all}) {
+std::pair<std::uint64_t, std::uint64_t>
+check_all_combinations(const typename D::instance& in, hybrid::solve_options opt = {.mode = hybrid::mode::all}) {
     const auto names = hybrid::check_names<D>();
     std::map<std::string, run_result> runs;
     std::map<std::string, std::vector<hybrid::strategy_choice>> choices;
@@ -34,14 +34,14 @@ std::pair<std::uint64_t, std::uint64_t> check_all_combinations(const typename D:
         try {
             c = hybrid::parse_strategy_spec(spec, names);
         } catch (const hybrid::input_error& e) {
-            CHECK_THAT(e.what(), Catch::Contains("same mode"));  // two Replan modes: refused
+            CHECK_THAT(e.what(), Catch::Contains("same mode")); // two Replan modes: refused
             continue;
         }
         try {
             runs[spec] = run_spec<D>(in, spec, opt);
             choices[spec] = c;
         } catch (const hybrid::usage_error& e) {
-            CHECK_THAT(e.what(), Catch::Contains("Pre on check"));  // an input space too large for Pre
+            CHECK_THAT(e.what(), Catch::Contains("Pre on check")); // an input space too large for Pre
         }
     }
     // Per set of checked checks, one feasible set.

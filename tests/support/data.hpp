@@ -16,6 +16,8 @@ inline std::string instance_file(const std::string& domain_file) {
 
 /// A file of the shipped reference data: "expected.json", "tiny/tl-01.json",
 /// "tables/leg_10x10.txt", "cnf/php-6-5.cnf" (origin in its README.md).
-inline std::string reference_file(const std::string& relative) { return std::string(HYBRID_REFERENCE_DIR) + "/" + relative; }
+inline std::string reference_file(const std::string& relative) {
+    return std::string(HYBRID_REFERENCE_DIR) + "/" + relative;
+}
 
 } // namespace test_support

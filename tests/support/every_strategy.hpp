@@ -26,13 +26,14 @@ template <class C> using interleaved = hybrid::Interleaved<C>;
 struct strategy_run {
     std::string strategy;
     std::vector<std::string> plans;
-    std::vector<std::string> invalid;  ///< "plan: reason" for each plan the validator refuses
+    std::vector<std::string> invalid; ///< "plan: reason" for each plan the validator refuses
     hybrid::statistics stats;
     std::set<std::string> plan_set() const { return {plans.begin(), plans.end()}; }
 };
 
 template <class P>
-strategy_run run_planner(const std::string& name, const typename P::instance_type& in, const hybrid::solve_options& opt) {
+strategy_run run_planner(const std::string& name, const typename P::instance_type& in,
+                         const hybrid::solve_options& opt) {
     P planner(in);
     auto r = planner.solve(opt);
     strategy_run out{name, {}, {}, r.stats};
@@ -48,7 +49,8 @@ strategy_run run_planner(const std::string& name, const typename P::instance_typ
 
 namespace detail {
 template <class D, class... C>
-std::vector<strategy_run> every_strategy(const typename D::instance& in, const hybrid::solve_options& opt, hybrid::list<C...>*) {
+std::vector<strategy_run> every_strategy(const typename D::instance& in, const hybrid::solve_options& opt,
+                                         hybrid::list<C...>*) {
     return {run_planner<hybrid::planner<D>>("none", in, opt),
             run_planner<hybrid::planner<D, hybrid::Pre<C>...>>("pre", in, opt),
             run_planner<hybrid::planner<D, interleaved<C>...>>("int", in, opt),
@@ -61,13 +63,15 @@ std::vector<strategy_run> every_strategy(const typename D::instance& in, const h
 } // namespace detail
 
 /// The eight strategies (none, pre, int, int-la, filt, repl, repl-inc, repl-batch) on every check.
-template <class D> std::vector<strategy_run> every_strategy(const typename D::instance& in, const hybrid::solve_options& opt) {
+template <class D>
+std::vector<strategy_run> every_strategy(const typename D::instance& in, const hybrid::solve_options& opt) {
     return detail::every_strategy<D>(in, opt, static_cast<typename D::checks*>(nullptr));
 }
 
 /// Whether every check that applies to s passes (the breadth-first count's filter).
 template <class D>
-std::function<bool(const hybrid::model::state&)> passes_checks(const typename D::instance& in, const hybrid::model::ground_problem& g) {
+std::function<bool(const hybrid::model::state&)> passes_checks(const typename D::instance& in,
+                                                               const hybrid::model::ground_problem& g) {
     return [&in, &g](const hybrid::model::state& s) {
         std::vector<int> v;
         for (const auto& c : g.checks) {
@@ -98,8 +102,10 @@ std::pair<std::uint64_t, std::uint64_t> check_every_strategy(const typename D::i
         CHECK(r.stats.plans == r.plans.size());
         CHECK(r.plans.size() == (r.strategy == "none" ? candidates : feasible));
         if (r.strategy == "none") continue;
-        if (first) feasible_set = r.plan_set(), first = false;
-        else CHECK(r.plan_set() == feasible_set);
+        if (first)
+            feasible_set = r.plan_set(), first = false;
+        else
+            CHECK(r.plan_set() == feasible_set);
     }
     return {feasible, candidates};
 }

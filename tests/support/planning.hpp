@@ -49,9 +49,9 @@ inline nlohmann::json expected(const std::string& path) {
 
 /// What one run gives, with the plans as canonical strings.
 struct run_result {
-    std::vector<std::string> plans;  ///< in the order found
+    std::vector<std::string> plans; ///< in the order found
     hybrid::statistics stats;
-    std::vector<std::string> invalid;  ///< plans the independent validator rejects, with the reason
+    std::vector<std::string> invalid; ///< plans the independent validator rejects, with the reason
     std::set<std::string> plan_set() const { return {plans.begin(), plans.end()}; }
 };
 

@@ -25,12 +25,12 @@ struct lit {
 
 struct effect {
     std::vector<lit> conditions;
-    lit target;  ///< level() targets are positive (a functional fluent gets a new value)
+    lit target; ///< level() targets are positive (a functional fluent gets a new value)
 };
 
 struct action_data {
-    std::vector<std::vector<lit>> preconditions;  ///< clauses
-    std::vector<int> not_with;                    ///< actions that never share its step
+    std::vector<std::vector<lit>> preconditions; ///< clauses
+    std::vector<int> not_with;                   ///< actions that never share its step
     std::vector<effect> effects;
 };
 
@@ -42,13 +42,14 @@ struct instance {
     std::vector<lit> goal;
     bool step_rules = false;
     std::vector<std::vector<int>> at_most_one, at_least_one;
-    std::vector<std::pair<int, int>> exclusive;  ///< indices into at_most_one
+    std::vector<std::pair<int, int>> exclusive; ///< indices into at_most_one
     // check "table": reads `table_reads` (codes; flag(i) or the whole level()), passes where table_pass is 1
     std::vector<int> table_reads;
     std::vector<std::uint8_t> table_pass;
-    // check "per" on flag o: guard flag(o) when per_guarded; reads flag((o+1) % atoms), then level() only when that flag is on
+    // check "per" on flag o: guard flag(o) when per_guarded; reads flag((o+1) % atoms), then level() only when that
+    // flag is on
     bool per_guarded = false;
-    std::vector<std::vector<std::uint8_t>> per_pass;  ///< per object, over (flag, level)
+    std::vector<std::vector<std::uint8_t>> per_pass; ///< per object, over (flag, level)
     int horizon = 2;
 };
 
@@ -62,8 +63,12 @@ struct action_set {
     static int count(const instance& in) { return static_cast<int>(in.acts.size()); }
 };
 
-struct flag : hybrid::boolean_fluent<hybrid::args<flag_set>> { static constexpr std::string_view name = "flag"; };
-struct level : hybrid::functional_fluent<hybrid::args<>, value_set> { static constexpr std::string_view name = "level"; };
+struct flag : hybrid::boolean_fluent<hybrid::args<flag_set>> {
+    static constexpr std::string_view name = "flag";
+};
+struct level : hybrid::functional_fluent<hybrid::args<>, value_set> {
+    static constexpr std::string_view name = "level";
+};
 
 template <class Context> hybrid::model::literal literal_of(const Context& c, lit l) {
     const int atoms = c.instance().atoms;
@@ -78,14 +83,19 @@ struct act : hybrid::action<hybrid::args<action_set>> {
         for (const auto& clause : d.preconditions) {
             std::vector<hybrid::model::literal> any;
             for (lit l : clause) any.push_back(literal_of(a, l));
-            if (any.size() == 2) a.require_when({!any[0]}, any[1]);  // the same clause, through require_when
-            else a.require_any(std::move(any));
+            if (any.size() == 2)
+                a.require_when({!any[0]}, any[1]); // the same clause, through require_when
+            else
+                a.require_any(std::move(any));
         }
         for (int j : d.not_with) a.require(!a.template does<act>(j));
         for (const auto& e : d.effects) {
-            if (e.conditions.empty()) a.set(literal_of(a, e.target));
-            else if (e.conditions.size() == 1) a.set_when({literal_of(a, e.conditions[0])}, literal_of(a, e.target));
-            else a.set_when({literal_of(a, e.conditions[0]), literal_of(a, e.conditions[1])}, literal_of(a, e.target));
+            if (e.conditions.empty())
+                a.set(literal_of(a, e.target));
+            else if (e.conditions.size() == 1)
+                a.set_when({literal_of(a, e.conditions[0])}, literal_of(a, e.target));
+            else
+                a.set_when({literal_of(a, e.conditions[0]), literal_of(a, e.conditions[1])}, literal_of(a, e.target));
         }
     }
 };
@@ -101,8 +111,10 @@ struct table_check {
     static void reads(auto& r) {
         const auto& in = r.instance();
         for (int code : in.table_reads)
-            if (code < in.atoms) r.template read<flag>(code);
-            else r.template read<level>();
+            if (code < in.atoms)
+                r.template read<flag>(code);
+            else
+                r.template read<level>();
     }
     static bool feasible(const instance& in, int, std::span<const int> v) {
         std::vector<int> sizes;
@@ -184,9 +196,10 @@ inline instance random_instance(std::uint32_t seed) {
     }
     for (int i = 0; i < in.atoms; ++i) in.initial_flags.push_back(chance(0.3));
     in.initial_level = uniform(0, in.values - 1);
-    for (int g = chance(0.7) ? 1 : 2; g > 0; --g) {  // mostly what some effect makes true
+    for (int g = chance(0.7) ? 1 : 2; g > 0; --g) { // mostly what some effect makes true
         const auto& d = in.acts[uniform(0, n - 1)];
-        in.goal.push_back(chance(0.7) ? d.effects[uniform(0, static_cast<int>(d.effects.size()) - 1)].target : any_lit());
+        in.goal.push_back(chance(0.7) ? d.effects[uniform(0, static_cast<int>(d.effects.size()) - 1)].target
+                                      : any_lit());
     }
     in.step_rules = chance(0.6);
     if (in.step_rules) {

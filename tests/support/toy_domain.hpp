@@ -17,12 +17,12 @@ struct instance {
     int cells = 3;
     int start = 0;
     int horizon = 4;
-    int max_on = 2;          ///< check "power": at most this many lamps on
-    int forbidden = -1;      ///< check "glare": the robot never stands on this cell while lamp 0 is on
-    int throw_at = -1;       ///< check "power" throws when this many lamps are on
-    bool no_initial_position = false;  ///< misuse: S0 without a robot position
-    bool two_positions = false;        ///< misuse: S0 with two robot positions
-    int toggle_arg_offset = 0;         ///< misuse: toggle refers to lamp c + offset
+    int max_on = 2;                   ///< check "power": at most this many lamps on
+    int forbidden = -1;               ///< check "glare": the robot never stands on this cell while lamp 0 is on
+    int throw_at = -1;                ///< check "power" throws when this many lamps are on
+    bool no_initial_position = false; ///< misuse: S0 without a robot position
+    bool two_positions = false;       ///< misuse: S0 with two robot positions
+    int toggle_arg_offset = 0;        ///< misuse: toggle refers to lamp c + offset
 };
 
 struct cell {
@@ -32,8 +32,12 @@ struct direction : hybrid::fixed_objects<2> {
     static std::string label(const instance&, int d) { return d == 0 ? "R" : "L"; }
 };
 
-struct on : hybrid::boolean_fluent<hybrid::args<cell>> { static constexpr std::string_view name = "on"; };
-struct at : hybrid::functional_fluent<hybrid::args<>, cell> { static constexpr std::string_view name = "at"; };
+struct on : hybrid::boolean_fluent<hybrid::args<cell>> {
+    static constexpr std::string_view name = "on";
+};
+struct at : hybrid::functional_fluent<hybrid::args<>, cell> {
+    static constexpr std::string_view name = "at";
+};
 
 /// Flips the lamp under the robot: two conditional effects.
 struct toggle : hybrid::action<hybrid::args<cell>> {
@@ -52,8 +56,10 @@ struct move : hybrid::action<hybrid::args<direction>> {
         const int n = a.instance().cells;
         for (int c = 0; c < n; ++c) {
             int to = d == 0 ? c + 1 : c - 1;
-            if (to < 0 || to >= n) a.require(!a.template is<at>(c));
-            else a.set_when({a.template is<at>(c)}, a.template is<at>(to));
+            if (to < 0 || to >= n)
+                a.require(!a.template is<at>(c));
+            else
+                a.set_when({a.template is<at>(c)}, a.template is<at>(to));
         }
     }
 };
@@ -84,7 +90,9 @@ struct glare {
         r.template guard<on>(true, l);
         r.template read<at>();
     }
-    static bool feasible(const instance& in, int l, std::span<const int> v) { return !(l == 0 && v[0] == in.forbidden); }
+    static bool feasible(const instance& in, int l, std::span<const int> v) {
+        return !(l == 0 && v[0] == in.forbidden);
+    }
 };
 
 struct domain {

@@ -63,7 +63,7 @@ TEST_CASE("the shared command line takes values, flags and operands", "[tools][c
     CHECK(p.print);
     CHECK(p.files == std::vector<std::string>{"x", "y"});
     parsed q;
-    CHECK(parse({"--timeout", "-1"}, q).empty());  // a negative number is a value, refused later by the tool
+    CHECK(parse({"--timeout", "-1"}, q).empty()); // a negative number is a value, refused later by the tool
     CHECK(q.timeout == "-1");
 }
 
@@ -75,7 +75,8 @@ TEST_CASE("the shared command line names the flag of each mistake", "[tools][cli
     CHECK(parse({"--frobnicate"}, p) == "unknown option '--frobnicate'");
     std::string out;
     CHECK(parse({"--help"}, p, &out) == "finished 0");
-    for (const char* word : {"usage: tool [options] FILE...", "--instance", "FILE", "--timeout", "--print", "--version"})
+    for (const char* word :
+         {"usage: tool [options] FILE...", "--instance", "FILE", "--timeout", "--print", "--version"})
         CHECK(out.find(word) != std::string::npos);
     CHECK(parse({"--version"}, p, &out) == "finished 0");
     CHECK(std::regex_match(out, std::regex("tool [0-9]+\\.[0-9]+\\.[0-9]+\n")));
@@ -105,16 +106,20 @@ TEST_CASE("each kind of failure has one exit code and one message", "[tools][cli
     CHECK(err.empty());
     CHECK(exit_code_of([]() -> int { throw command_line_error("--x needs a value"); }, err) == exit_bad_input);
     CHECK(err == "tool: --x needs a value\n(tool --help lists the options)\n");
-    CHECK(exit_code_of([]() -> int { throw hybrid::input_error("f.json: width: expected a number"); }, err) == exit_bad_input);
+    CHECK(exit_code_of([]() -> int { throw hybrid::input_error("f.json: width: expected a number"); }, err) ==
+          exit_bad_input);
     CHECK(err == "tool: f.json: width: expected a number\n");
-    CHECK(exit_code_of([]() -> int { throw hybrid::usage_error("Pre on check 'bal': too large"); }, err) == exit_bad_input);
+    CHECK(exit_code_of([]() -> int { throw hybrid::usage_error("Pre on check 'bal': too large"); }, err) ==
+          exit_bad_input);
     CHECK(exit_code_of([]() -> int { throw hybrid::check_error("check 'x' threw"); }, err) == exit_bad_input);
-    CHECK(exit_code_of([]() -> int { throw hybrid::time_limit_error("the time limit ran out"); }, err) == exit_timed_out);
+    CHECK(exit_code_of([]() -> int { throw hybrid::time_limit_error("the time limit ran out"); }, err) ==
+          exit_timed_out);
     CHECK(err == "tool: the time limit ran out\n");
     CHECK(exit_code_of([]() -> int { throw std::bad_alloc(); }, err) == exit_memory_out);
     CHECK(exit_code_of([]() -> int { throw std::logic_error("an invariant"); }, err) == exit_internal);
     CHECK(err == "tool: internal error: an invariant\n");
-    CHECK(exit_code_of([]() -> int { throw std::system_error(EAGAIN, std::generic_category(), "fork"); }, err) == exit_internal);
+    CHECK(exit_code_of([]() -> int { throw std::system_error(EAGAIN, std::generic_category(), "fork"); }, err) ==
+          exit_internal);
     CHECK(exit_code_of([]() -> int { throw finished{0}; }, err) == 0);
     CHECK(err.empty());
 }

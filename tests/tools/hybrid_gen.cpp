@@ -78,7 +78,8 @@ std::filesystem::path temp_path(const std::string& name) {
 
 run_result run(const std::string& arguments) {
     const auto out = temp_path("stdout"), err = temp_path("stderr");
-    const std::string command = std::string(HYBRID_GEN_TOOL) + " " + arguments + " >" + out.string() + " 2>" + err.string();
+    const std::string command =
+        std::string(HYBRID_GEN_TOOL) + " " + arguments + " >" + out.string() + " 2>" + err.string();
     const int status = std::system(command.c_str());
     return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, slurp(out), slurp(err)};
 }
@@ -100,7 +101,7 @@ TEST_CASE("hybrid-gen: a seed gives the same instance, other seeds other ones", 
     for (std::uint64_t seed = 1; seed <= 4; ++seed) {
         const auto a = generate_legged(named(seed), small_legged()), b = generate_legged(named(seed), small_legged());
         CHECK(a.text == b.text);
-        legged_texts.insert(a.text.substr(a.text.find("\"width\"")));  // without the name
+        legged_texts.insert(a.text.substr(a.text.find("\"width\""))); // without the name
         const auto c = generate_manipulation(named(seed), small_manipulation());
         CHECK(c.text == generate_manipulation(named(seed), small_manipulation()).text);
         manipulation_texts.insert(c.text.substr(c.text.find("\"width\"")));
@@ -111,15 +112,16 @@ TEST_CASE("hybrid-gen: a seed gives the same instance, other seeds other ones", 
 
 TEST_CASE("hybrid-gen: what it writes loads, in the shipped instances' style", "[tools][hybrid-gen]") {
     for (std::uint64_t seed = 1; seed <= 3; ++seed) {
-        const auto l = generate_legged(named(seed), {.distance = {2, 2}});  // the benchmark's size, 10x10
+        const auto l = generate_legged(named(seed), {.distance = {2, 2}}); // the benchmark's size, 10x10
         const auto in = legged::parse_instance(nlohmann::json::parse(l.text), "generated");
         CHECK(in.width == 10);
         CHECK(in.horizon == l.horizon);
         CHECK(l.horizon == l.min_makespan);
-        CHECK(l.text.starts_with("{\"domain\": \"legged\", \"name\": \"t-" + std::to_string(seed) + "\", \"width\": 10, "));
+        CHECK(l.text.starts_with("{\"domain\": \"legged\", \"name\": \"t-" + std::to_string(seed) +
+                                 "\", \"width\": 10, "));
         options wide = named(seed);
         wide.max_horizon = 20;
-        const auto m = generate_manipulation(wide, {});  // 11x11
+        const auto m = generate_manipulation(wide, {}); // 11x11
         const auto mi = manipulation::parse_instance(nlohmann::json::parse(m.text), "generated");
         CHECK(mi.width == 11);
         CHECK(mi.rods.size() == 1);
@@ -136,7 +138,8 @@ TEST_CASE("hybrid-gen: the horizon is the smallest feasible makespan, by breadth
         const auto l = generate_legged(named(seed), small_legged());
         check_smallest_by_bfs<legged::domain>(legged::parse_instance(nlohmann::json::parse(l.text), "l"), 0);
         const auto m = generate_manipulation(named(seed), small_manipulation());
-        check_smallest_by_bfs<manipulation::domain>(manipulation::parse_instance(nlohmann::json::parse(m.text), "m"), 0);
+        check_smallest_by_bfs<manipulation::domain>(manipulation::parse_instance(nlohmann::json::parse(m.text), "m"),
+                                                    0);
     }
     for (std::uint64_t seed = 1; seed <= 2; ++seed) {
         const auto l = generate_legged(named(seed, 1), small_legged());
@@ -144,7 +147,8 @@ TEST_CASE("hybrid-gen: the horizon is the smallest feasible makespan, by breadth
         check_smallest_by_bfs<legged::domain>(legged::parse_instance(nlohmann::json::parse(l.text), "l"), 1);
         const auto m = generate_manipulation(named(seed, 1), small_manipulation());
         CHECK(m.horizon == m.min_makespan + 1);
-        check_smallest_by_bfs<manipulation::domain>(manipulation::parse_instance(nlohmann::json::parse(m.text), "m"), 1);
+        check_smallest_by_bfs<manipulation::domain>(manipulation::parse_instance(nlohmann::json::parse(m.text), "m"),
+                                                    1);
     }
 }
 
@@ -155,7 +159,8 @@ TEST_CASE("hybrid-gen: no feasible plan within the bound is refused unless asked
     o.attempts = 10;
     const legged_params far{.width = 5, .height = 5, .density = 0, .distance = {2, 2}};
     CHECK_THROWS_AS(generate_legged(o, far), refusal);
-    CHECK_THROWS_WITH(generate_legged(o, far), Catch::Contains("no draw of seed 1 has a feasible plan within makespan 2"));
+    CHECK_THROWS_WITH(generate_legged(o, far),
+                      Catch::Contains("no draw of seed 1 has a feasible plan within makespan 2"));
     o.allow_infeasible = true;
     const auto g = generate_legged(o, far);
     CHECK(g.min_makespan == -1);
@@ -181,7 +186,8 @@ TEST_CASE("hybrid-gen: the command line", "[tools][hybrid-gen]") {
     const auto dir = temp_path("out");
     std::filesystem::remove_all(dir);
     const auto many = run("--domain legged --seed 2 --count 2 --width 4 --height 4 --density 0.1 --distance 1 "
-                          "--max-horizon 8 --out " + dir.string());
+                          "--max-horizon 8 --out " +
+                          dir.string());
     REQUIRE(many.exit_code == 0);
     CHECK(many.out.empty());
     CHECK(slurp(dir / "gl-03.json") == one.out);
@@ -189,7 +195,8 @@ TEST_CASE("hybrid-gen: the command line", "[tools][hybrid-gen]") {
     CHECK(std::distance(std::filesystem::directory_iterator(dir), std::filesystem::directory_iterator()) == 2);
     std::filesystem::remove_all(dir);
 
-    const auto refused = run("--domain legged --width 5 --height 5 --density 0 --distance 2 --max-horizon 2 --attempts 10");
+    const auto refused =
+        run("--domain legged --width 5 --height 5 --density 0 --distance 2 --max-horizon 2 --attempts 10");
     CHECK(refused.exit_code == 2);
     CHECK(refused.out.empty());
     CHECK(refused.err.find("hybrid-gen: refused: gl-01: no draw of seed 1 has a feasible plan within makespan 2") !=

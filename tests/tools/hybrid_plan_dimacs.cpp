@@ -33,8 +33,8 @@ TEST_CASE("hybrid-plan --dimacs writes the CNF at the makespan, Pre's constraint
         {reference_file("tiny/tl-01.json"), "all=none"},
         {reference_file("tiny/tl-01.json"), "leg=pre"},
         {instance_file("legged/ll-01.json"), "leg=pre"},
-        {ll01_h2, "all=none"},  // a candidate exists at makespan 2 ...
-        {ll01_h2, "leg=pre"},   // ... but none passes L_leg: Pre's clauses are in the CNF
+        {ll01_h2, "all=none"}, // a candidate exists at makespan 2 ...
+        {ll01_h2, "leg=pre"},  // ... but none passes L_leg: Pre's clauses are in the CNF
         {instance_file("manipulation/rm-01.json"), "all=pre"},
         {reference_file("tiny/tm-02.json"), "rob=pre"},
     };
@@ -53,5 +53,5 @@ TEST_CASE("hybrid-plan --dimacs writes the CNF at the makespan, Pre's constraint
         CHECK(verdict == (has_plan ? 10 : 20));
         verdicts.insert(verdict);
     }
-    CHECK(verdicts == std::set<int>{10, 20});  // both answers were put to the test
+    CHECK(verdicts == std::set<int>{10, 20}); // both answers were put to the test
 }

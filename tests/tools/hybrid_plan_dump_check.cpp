@@ -28,9 +28,9 @@ TEST_CASE("hybrid-plan --dump-check prints the reference tables", "[tools][hybri
     struct table {
         const char *instance, *check, *reference;
     };
-    for (auto [instance, check, reference] : {table{"legged/ll-01.json", "leg", "leg_10x10.txt"},
-                                              table{"manipulation/rm-01.json", "rob", "rob_rm-01.txt"},
-                                              table{"manipulation/rm-01.json", "pay", "pay_rm-01.txt"}}) {
+    for (auto [instance, check, reference] :
+         {table{"legged/ll-01.json", "leg", "leg_10x10.txt"}, table{"manipulation/rm-01.json", "rob", "rob_rm-01.txt"},
+          table{"manipulation/rm-01.json", "pay", "pay_rm-01.txt"}}) {
         INFO(instance << " --dump-check " << check);
         const run_result r = run("--instance " + instance_file(instance) + " --dump-check " + check);
         CHECK(r.exit_code == 0);

@@ -27,9 +27,9 @@ void check_refused(const std::string& arguments, const std::string& what) {
 TEST_CASE("hybrid-plan --help lists the flags and the strategy names", "[tools][hybrid-plan]") {
     const run_result r = run("--help");
     CHECK(r.exit_code == 0);
-    for (const char* word : {"--instance", "--strategy", "--mode", "--max-plans", "--timeout", "--incremental",
-                             "--print-plans", "--dimacs", "--dump-check", "none", "pre", "int-la", "filt", "repl-inc",
-                             "repl-batch"})
+    for (const char* word :
+         {"--instance", "--strategy", "--mode", "--max-plans", "--timeout", "--incremental", "--print-plans",
+          "--dimacs", "--dump-check", "none", "pre", "int-la", "filt", "repl-inc", "repl-batch"})
         CHECK(r.out.find(word) != std::string::npos);
 }
 
@@ -48,7 +48,8 @@ TEST_CASE("hybrid-plan refuses each flag's bad values, naming the flag", "[tools
 
     check_refused("--instance " + ll01 + " --mode first --strategy", "--strategy needs a value");
     check_refused("--instance " + ll01 + " --mode first --strategy all=fast", "--strategy: unknown strategy 'fast'");
-    check_refused("--instance " + ll01 + " --mode first --strategy arm=int", "--strategy: the domain has no check 'arm'");
+    check_refused("--instance " + ll01 + " --mode first --strategy arm=int",
+                  "--strategy: the domain has no check 'arm'");
     check_refused("--instance " + ll01 + " --mode first --strategy leg", "--strategy: 'leg' is not CHECK=STRATEGY");
     check_refused("--instance " + ll01 + " --mode first --strategy leg=int,leg=pre", "given two strategies");
 
@@ -68,14 +69,17 @@ TEST_CASE("hybrid-plan refuses each flag's bad values, naming the flag", "[tools
     check_refused(plan_ll01 + "--timeout nan", "--timeout expects a positive number of seconds, not 'nan'");
 
     check_refused(plan_ll01 + "--incremental", "--incremental needs a value");
-    check_refused(plan_ll01 + "--incremental 2.5", "--incremental expects a makespan (a non-negative integer), not '2.5'");
+    check_refused(plan_ll01 + "--incremental 2.5",
+                  "--incremental expects a makespan (a non-negative integer), not '2.5'");
     check_refused(plan_ll01 + "--incremental -2", "--incremental expects a makespan (a non-negative integer), not -2");
 
     check_refused(plan_ll01 + "--dimacs", "--dimacs needs a value");
-    check_refused(plan_ll01 + "--dimacs /nonexistent-dir/out.cnf", "--dimacs: cannot write '/nonexistent-dir/out.cnf.tmp'");
+    check_refused(plan_ll01 + "--dimacs /nonexistent-dir/out.cnf",
+                  "--dimacs: cannot write '/nonexistent-dir/out.cnf.tmp'");
 
     check_refused("--instance " + ll01 + " --dump-check", "--dump-check needs a value");
-    check_refused("--instance " + ll01 + " --dump-check arm", "--dump-check: the domain has no check 'arm' (its checks: leg, bal)");
+    check_refused("--instance " + ll01 + " --dump-check arm",
+                  "--dump-check: the domain has no check 'arm' (its checks: leg, bal)");
     check_refused("--instance " + ll01 + " --dump-check bal", "--dump-check: check 'bal' is not a two-cell check");
     check_refused("--instance " + instance_file("manipulation/rm-01.json") + " --dump-check leg",
                   "--dump-check: the domain has no check 'leg' (its checks: rob, pay)");
@@ -96,7 +100,8 @@ TEST_CASE("hybrid-plan names the file and the field of a bad instance", "[tools]
     const std::string no_domain = write_temp("no-domain.json", R"({"width": 8})");
     check_refused("--instance " + no_domain + " --strategy all=int --mode first", no_domain + ": domain: missing");
     const std::string list = write_temp("list.json", "[1, 2]");
-    check_refused("--instance " + list + " --strategy all=int --mode first", list + ": (top level): expected an object");
+    check_refused("--instance " + list + " --strategy all=int --mode first",
+                  list + ": (top level): expected an object");
 
     // A legged file whose width is not a number: the strict loader's message.
     std::string text = slurp(ll01);
@@ -106,5 +111,6 @@ TEST_CASE("hybrid-plan names the file and the field of a bad instance", "[tools]
 
     const std::string truncated = write_temp("truncated.json", slurp(ll01).substr(0, 40));
     check_refused("--instance " + truncated + " --strategy all=int --mode first", truncated + ": invalid JSON");
-    check_refused("--instance /nonexistent.json --strategy all=int --mode first", "/nonexistent.json: cannot open file");
+    check_refused("--instance /nonexistent.json --strategy all=int --mode first",
+                  "/nonexistent.json: cannot open file");
 }

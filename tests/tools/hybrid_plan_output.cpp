@@ -25,14 +25,15 @@ json run_json(const std::string& arguments, int expected_exit = 0) {
 std::set<std::string> plan_set(const json& j) {
     std::set<std::string> plans;
     for (const auto& p : j.at("plan_list")) plans.insert(p.get<std::string>());
-    CHECK(plans.size() == j.at("plan_list").size());  // no plan twice
+    CHECK(plans.size() == j.at("plan_list").size()); // no plan twice
     return plans;
 }
 
 } // namespace
 
 TEST_CASE("hybrid-plan prints one JSON object with every statistics field", "[tools][hybrid-plan]") {
-    const json j = run_json("--instance " + instance_file("legged/ll-01.json") + " --strategy leg=pre,bal=int --mode first");
+    const json j =
+        run_json("--instance " + instance_file("legged/ll-01.json") + " --strategy leg=pre,bal=int --mode first");
     CHECK(j.at("instance") == "ll-01");
     CHECK(j.at("strategy") == "leg=pre,bal=int");
     CHECK(j.at("mode") == "first");
@@ -49,14 +50,15 @@ TEST_CASE("hybrid-plan prints one JSON object with every statistics field", "[to
     CHECK(j.at("checks").at("bal").at("strategy") == "int");
     for (const auto& [name, c] : j.at("checks").items())
         for (const char* field : {"count", "cache_hits", "time", "nogoods"}) CHECK(c.at(field).is_number());
-    CHECK(j.at("checks").at("leg").at("count") == 10000);  // Pre computes every (leg cell, CM cell) once
+    CHECK(j.at("checks").at("leg").at("count") == 10000); // Pre computes every (leg cell, CM cell) once
     for (const char* field : {"solves", "restarts", "decisions", "conflicts", "propagations", "variables", "clauses",
                               "encode_time", "precompute_time"})
         CHECK(j.at("search").at(field).is_number());
 }
 
 TEST_CASE("hybrid-plan spells out the strategy of every check", "[tools][hybrid-plan]") {
-    const json j = run_json("--instance " + instance_file("manipulation/rm-01.json") + " --strategy all=int-la --mode first");
+    const json j =
+        run_json("--instance " + instance_file("manipulation/rm-01.json") + " --strategy all=int-la --mode first");
     CHECK(j.at("strategy") == "rob=int-la,pay=int-la");
     CHECK(j.at("checks").at("pay").at("strategy") == "int-la");
 }
@@ -68,7 +70,8 @@ TEST_CASE("hybrid-plan --print-plans: the plans of tl-01 are the same under ever
     const std::set<std::string> plans = plan_set(reference);
     CHECK(plans.size() == expected.at("plans").get<std::size_t>());
     CHECK(reference.at("plans") == expected.at("plans"));
-    for (const char* spec : {"all=filt", "all=repl", "leg=pre,bal=int", "all=int-la", "all=repl-inc", "all=repl-batch"}) {
+    for (const char* spec :
+         {"all=filt", "all=repl", "leg=pre,bal=int", "all=int-la", "all=repl-inc", "all=repl-batch"}) {
         INFO(spec);
         const json j = run_json("--instance " + tl01 + " --strategy " + spec + " --mode all --print-plans");
         CHECK(plan_set(j) == plans);
@@ -84,7 +87,8 @@ TEST_CASE("hybrid-plan --max-plans caps ALL, and time_first is null without a pl
     CHECK(run_json("--instance " + tl01 + " --strategy all=int --mode all --max-plans 3").at("plans") == 3);
     std::string text = slurp(instance_file("legged/ll-01.json"));
     text.replace(text.find("\"horizon\": 5"), 12, "\"horizon\": 2");
-    const json none = run_json("--instance " + write_temp("ll-01-h2.json", text) + " --strategy all=int --mode first --print-plans");
+    const json none =
+        run_json("--instance " + write_temp("ll-01-h2.json", text) + " --strategy all=int --mode first --print-plans");
     CHECK(none.at("plans") == 0);
     CHECK(none.at("time_first").is_null());
     CHECK(none.at("plan_list").empty());
@@ -102,18 +106,19 @@ TEST_CASE("hybrid-plan --incremental finds the smallest makespan", "[tools][hybr
 }
 
 TEST_CASE("hybrid-plan --timeout stops a long run with exit code 3", "[tools][hybrid-plan]") {
-    const json j = run_json("--instance " + instance_file("legged/ll-02.json") + " --strategy all=filt --mode all --timeout 0.5",
-                            3);
+    const json j = run_json(
+        "--instance " + instance_file("legged/ll-02.json") + " --strategy all=filt --mode all --timeout 0.5", 3);
     CHECK(j.at("timed_out") == true);
     CHECK(j.at("time_all").get<double>() < 5);
 }
 
 TEST_CASE("hybrid-plan --explain prints the first plan's history on stderr", "[tools][hybrid-plan]") {
-    const std::string args = "--instance " + instance_file("legged/ll-01.json") + " --strategy leg=pre,bal=int --mode first --explain";
+    const std::string args =
+        "--instance " + instance_file("legged/ll-01.json") + " --strategy leg=pre,bal=int --mode first --explain";
     const run_result r = run(args);
     INFO("stderr: " << r.err);
     CHECK(r.exit_code == 0);
-    CHECK(json::accept(r.out));  // stdout stays one JSON object
+    CHECK(json::accept(r.out)); // stdout stays one JSON object
     CHECK_THAT(r.err, Catch::StartsWith("S0: "));
     CHECK_THAT(r.err, Catch::Contains("\nstep 0: ") && Catch::Contains("  check bal (object 0): ") &&
                           Catch::Contains("\nS5: ") && Catch::Contains("goal: holds in S5\nfeasible\n"));
@@ -122,10 +127,12 @@ TEST_CASE("hybrid-plan --explain prints the first plan's history on stderr", "[t
 
 TEST_CASE("hybrid-plan --portfolio: its first plan is one of the instance's plans", "[tools][hybrid-plan]") {
     const std::string tl01 = reference_file("tiny/tl-01.json");
-    const std::set<std::string> plans = plan_set(run_json("--instance " + tl01 + " --strategy all=int --mode all --print-plans"));
+    const std::set<std::string> plans =
+        plan_set(run_json("--instance " + tl01 + " --strategy all=int --mode all --print-plans"));
     for (const char* spec : {"all=int", "leg=pre,bal=repl"}) {
         INFO(spec);
-        const json j = run_json("--instance " + tl01 + " --strategy " + spec + " --mode first --print-plans --portfolio 3");
+        const json j =
+            run_json("--instance " + tl01 + " --strategy " + spec + " --mode first --print-plans --portfolio 3");
         CHECK(j.at("plans") == 1);
         REQUIRE(j.at("plan_list").size() == 1);
         CHECK(plans.count(j.at("plan_list").at(0).get<std::string>()) == 1);
@@ -145,7 +152,8 @@ TEST_CASE("hybrid-plan --explain without a plan says why", "[tools][hybrid-plan]
     CHECK_THAT(r.err, !Catch::Contains("the initial state fails"));
 }
 
-TEST_CASE("hybrid-plan --search states: the plans of the SAT search, from the state-space search", "[tools][hybrid-plan]") {
+TEST_CASE("hybrid-plan --search states: the plans of the SAT search, from the state-space search",
+          "[tools][hybrid-plan]") {
     const std::string tl01 = reference_file("tiny/tl-01.json");
     for (const char* spec : {"all=int", "leg=pre,bal=int", "all=filt", "all=none"}) {
         INFO(spec);
@@ -161,9 +169,11 @@ TEST_CASE("hybrid-plan --search states: the plans of the SAT search, from the st
 }
 
 TEST_CASE("hybrid-plan --progress reports on stderr, stdout stays one JSON object", "[tools][hybrid-plan]") {
-    const run_result r = run("--instance " + reference_file("tiny/tl-01.json") + " --strategy all=int --mode all --progress");
+    const run_result r =
+        run("--instance " + reference_file("tiny/tl-01.json") + " --strategy all=int --mode all --progress");
     INFO("stderr: " << r.err);
     CHECK(r.exit_code == 0);
     CHECK(json::accept(r.out));
-    CHECK_THAT(r.err, Catch::StartsWith("progress: ") && Catch::Contains(" plans, ") && Catch::Contains(" conflicts, "));
+    CHECK_THAT(r.err,
+               Catch::StartsWith("progress: ") && Catch::Contains(" plans, ") && Catch::Contains(" conflicts, "));
 }

@@ -35,7 +35,8 @@ inline int exit_code_of(int status) { return WIFEXITED(status) ? WEXITSTATUS(sta
 
 inline run_result run(const std::string& arguments) {
     const auto out = temp_path("stdout"), err = temp_path("stderr");
-    const std::string command = std::string(HYBRID_PLAN_TOOL) + " " + arguments + " >" + out.string() + " 2>" + err.string();
+    const std::string command =
+        std::string(HYBRID_PLAN_TOOL) + " " + arguments + " >" + out.string() + " 2>" + err.string();
     const int status = std::system(command.c_str());
     return {exit_code_of(status), slurp(out), slurp(err)};
 }

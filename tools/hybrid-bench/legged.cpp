@@ -21,16 +21,15 @@ using legged::leg_reach;
 template <class... P> using legged_planner = planner<legged::domain, P...>;
 
 const auto& configurations() {
-    static const auto all = bench::configurations<legged::domain>(boost::hana::tuple_t<
-        legged_planner<Filter<leg_reach>, Filter<balance>>,
-        legged_planner<Replan<leg_reach>, Replan<balance>>,
-        legged_planner<Interleaved<leg_reach>, Interleaved<balance>>,
-        legged_planner<Pre<leg_reach>, Filter<balance>>,
-        legged_planner<Pre<leg_reach>, Replan<balance>>,
-        legged_planner<Pre<leg_reach>, Interleaved<balance>>,
-        legged_planner<Replan<leg_reach, replan_mode::incremental>, Replan<balance, replan_mode::incremental>>,
-        legged_planner<Replan<leg_reach, replan_mode::batch>, Replan<balance, replan_mode::batch>>,
-        legged_planner<Interleaved<leg_reach, lookahead::on>, Interleaved<balance, lookahead::on>>>);
+    static const auto all = bench::configurations<legged::domain>(
+        boost::hana::tuple_t<
+            legged_planner<Filter<leg_reach>, Filter<balance>>, legged_planner<Replan<leg_reach>, Replan<balance>>,
+            legged_planner<Interleaved<leg_reach>, Interleaved<balance>>,
+            legged_planner<Pre<leg_reach>, Filter<balance>>, legged_planner<Pre<leg_reach>, Replan<balance>>,
+            legged_planner<Pre<leg_reach>, Interleaved<balance>>,
+            legged_planner<Replan<leg_reach, replan_mode::incremental>, Replan<balance, replan_mode::incremental>>,
+            legged_planner<Replan<leg_reach, replan_mode::batch>, Replan<balance, replan_mode::batch>>,
+            legged_planner<Interleaved<leg_reach, lookahead::on>, Interleaved<balance, lookahead::on>>>);
     return all;
 }
 

@@ -57,10 +57,11 @@ int run(int argc, const char* const* argv) {
     auto labels = request.configs;
     if (labels.empty()) labels = legged ? hybrid_bench::legged_configs() : hybrid_bench::manipulation_configs();
     const hybrid_bench::shard_manifest manifest{
-        hybrid_bench::identify_sweep(domain, request.instance_paths, labels, request.options), request.options.shard_index,
-        request.options.shard_count, 0};
+        hybrid_bench::identify_sweep(domain, request.instance_paths, labels, request.options),
+        request.options.shard_index, request.options.shard_count, 0};
     if (dry_run) {
-        const auto runs = hybrid::bench::plan_runs(request.instance_paths.size(), labels.size(), request.options).size();
+        const auto runs =
+            hybrid::bench::plan_runs(request.instance_paths.size(), labels.size(), request.options).size();
         std::cout << "{\"sweep\":\"" << manifest.sweep.id << "\",\"runs\":" << manifest.sweep.runs
                   << ",\"shard_runs\":" << runs << "}\n";
         return 0;
@@ -69,7 +70,7 @@ int run(int argc, const char* const* argv) {
     hybrid::cli::write_bench_outputs("hybrid-bench", records, out);
     auto done = manifest;
     done.shard_runs = records.size();
-    hybrid_bench::write_manifest(out, done);  // last: the mark of a finished shard
+    hybrid_bench::write_manifest(out, done); // last: the mark of a finished shard
     return 0;
 }
 

@@ -20,14 +20,16 @@ using manipulation::robots_check;
 template <class... P> using manipulation_planner = planner<manipulation::domain, P...>;
 
 const auto& configurations() {
-    static const auto all = bench::configurations<manipulation::domain>(boost::hana::tuple_t<
-        manipulation_planner<Filter<robots_check>, Filter<payload_check>>,
-        manipulation_planner<Replan<robots_check>, Replan<payload_check>>,
-        manipulation_planner<Pre<robots_check>, Pre<payload_check>>,
-        manipulation_planner<Interleaved<robots_check>, Interleaved<payload_check>>,
-        manipulation_planner<Replan<robots_check, replan_mode::incremental>, Replan<payload_check, replan_mode::incremental>>,
-        manipulation_planner<Replan<robots_check, replan_mode::batch>, Replan<payload_check, replan_mode::batch>>,
-        manipulation_planner<Interleaved<robots_check, lookahead::on>, Interleaved<payload_check, lookahead::on>>>);
+    static const auto all = bench::configurations<manipulation::domain>(
+        boost::hana::tuple_t<
+            manipulation_planner<Filter<robots_check>, Filter<payload_check>>,
+            manipulation_planner<Replan<robots_check>, Replan<payload_check>>,
+            manipulation_planner<Pre<robots_check>, Pre<payload_check>>,
+            manipulation_planner<Interleaved<robots_check>, Interleaved<payload_check>>,
+            manipulation_planner<Replan<robots_check, replan_mode::incremental>,
+                                 Replan<payload_check, replan_mode::incremental>>,
+            manipulation_planner<Replan<robots_check, replan_mode::batch>, Replan<payload_check, replan_mode::batch>>,
+            manipulation_planner<Interleaved<robots_check, lookahead::on>, Interleaved<payload_check, lookahead::on>>>);
     return all;
 }
 

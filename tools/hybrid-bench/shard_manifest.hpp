@@ -27,17 +27,17 @@ namespace hybrid_bench {
 
 /// One sweep, named by the hash of its request.
 struct sweep_identity {
-    std::string id;           ///< 16 hex digits
+    std::string id; ///< 16 hex digits
     std::string domain;
-    std::string description;  ///< for messages: "legged, 2 instances x 3 configurations, timeout 30 s"
-    std::size_t runs = 0;     ///< runs of the whole sweep
+    std::string description; ///< for messages: "legged, 2 instances x 3 configurations, timeout 30 s"
+    std::size_t runs = 0;    ///< runs of the whole sweep
 };
 
 /// What shard.json holds.
 struct shard_manifest {
     sweep_identity sweep;
     unsigned shard_index = 0, shard_count = 1;
-    std::size_t shard_runs = 0;  ///< runs this shard owns
+    std::size_t shard_runs = 0; ///< runs this shard owns
 };
 
 namespace detail {
@@ -54,7 +54,8 @@ inline std::string instance_name(const std::string& path) { return std::filesyst
 } // namespace detail
 
 inline sweep_identity identify_sweep(const std::string& domain, const std::vector<std::string>& instance_paths,
-                                     const std::vector<std::string>& config_labels, const hybrid::bench::sweep_options& opt) {
+                                     const std::vector<std::string>& config_labels,
+                                     const hybrid::bench::sweep_options& opt) {
     nlohmann::ordered_json request;
     request["domain"] = domain;
     request["instances"] = nlohmann::ordered_json::array();
@@ -75,7 +76,8 @@ inline sweep_identity identify_sweep(const std::string& domain, const std::vecto
 
     sweep_identity s;
     char id[17];
-    std::snprintf(id, sizeof id, "%016llx", static_cast<unsigned long long>(detail::fnv1a(0xcbf29ce484222325ULL, request.dump())));
+    std::snprintf(id, sizeof id, "%016llx",
+                  static_cast<unsigned long long>(detail::fnv1a(0xcbf29ce484222325ULL, request.dump())));
     s.id = id;
     s.domain = domain;
     s.runs = instance_paths.size() * config_labels.size() * opt.modes.size();
@@ -131,34 +133,37 @@ inline shard_manifest read_manifest(const std::string& dir) {
 /// a shard whose runs.jsonl does not hold its runs, and a missing shard. With
 /// `partial`, missing shards (and folders without a finished shard) are named on
 /// `warn` and the runs that are there are merged.
-inline std::vector<hybrid::bench::run_record> merge_shards(const std::vector<std::string>& dirs, bool partial, std::ostream& warn) {
+inline std::vector<hybrid::bench::run_record> merge_shards(const std::vector<std::string>& dirs, bool partial,
+                                                           std::ostream& warn) {
     struct sweep_parts {
         shard_manifest first;
         std::string first_dir;
-        std::map<unsigned, std::string> shards;  // index -> folder
+        std::map<unsigned, std::string> shards; // index -> folder
     };
     std::map<std::string, sweep_parts> sweeps;    // id -> its shards
-    std::map<std::string, std::string> of_domain;  // domain -> the id of its sweep
+    std::map<std::string, std::string> of_domain; // domain -> the id of its sweep
     std::vector<std::vector<hybrid::bench::run_record>> parts;
     for (const auto& dir : dirs) {
         shard_manifest m;
         try {
             m = read_manifest(dir);
         } catch (const hybrid::input_error& e) {
-            if (!partial) throw hybrid::usage_error(std::string("merge: ") + e.what() + "; --partial merges the shards that are there");
+            if (!partial)
+                throw hybrid::usage_error(std::string("merge: ") + e.what() +
+                                          "; --partial merges the shards that are there");
             warn << "hybrid-bench merge: skipping " << e.what() << "\n";
             continue;
         }
         auto records = hybrid::bench::read_runs(dir);
         if (records.size() != m.shard_runs)
-            throw hybrid::usage_error("merge: " + dir + " holds " + std::to_string(records.size()) + " runs, its shard.json says " +
-                                      std::to_string(m.shard_runs));
+            throw hybrid::usage_error("merge: " + dir + " holds " + std::to_string(records.size()) +
+                                      " runs, its shard.json says " + std::to_string(m.shard_runs));
         auto [d, new_domain] = of_domain.emplace(m.sweep.domain, m.sweep.id);
         if (!new_domain && d->second != m.sweep.id) {
             const auto& other = sweeps.at(d->second);
-            throw hybrid::usage_error("merge: " + dir + " and " + other.first_dir + " are shards of different sweeps (" +
-                                      m.sweep.id + ": " + m.sweep.description + "; " + other.first.sweep.id + ": " +
-                                      other.first.sweep.description + ")");
+            throw hybrid::usage_error("merge: " + dir + " and " + other.first_dir +
+                                      " are shards of different sweeps (" + m.sweep.id + ": " + m.sweep.description +
+                                      "; " + other.first.sweep.id + ": " + other.first.sweep.description + ")");
         }
         auto [s, new_sweep] = sweeps.try_emplace(m.sweep.id, sweep_parts{m, dir, {}});
         if (s->second.first.shard_count != m.shard_count)
@@ -167,8 +172,9 @@ inline std::vector<hybrid::bench::run_record> merge_shards(const std::vector<std
                                       std::to_string(s->second.first.shard_count) + " shards of the same sweep");
         auto [slot, fresh] = s->second.shards.emplace(m.shard_index, dir);
         if (!fresh)
-            throw hybrid::usage_error("merge: shard " + std::to_string(m.shard_index) + "/" + std::to_string(m.shard_count) +
-                                      " given twice (" + slot->second + " and " + dir + ")");
+            throw hybrid::usage_error("merge: shard " + std::to_string(m.shard_index) + "/" +
+                                      std::to_string(m.shard_count) + " given twice (" + slot->second + " and " + dir +
+                                      ")");
         parts.push_back(std::move(records));
     }
     for (const auto& [id, s] : sweeps) {
@@ -176,8 +182,8 @@ inline std::vector<hybrid::bench::run_record> merge_shards(const std::vector<std
         for (unsigned i = 0; i < s.first.shard_count; ++i)
             if (!s.shards.count(i)) missing += (missing.empty() ? "" : ", ") + std::to_string(i);
         if (missing.empty()) continue;
-        const std::string what = "sweep " + id + " (" + s.first.sweep.description + ") lacks shard(s) " + missing + " of " +
-                                 std::to_string(s.first.shard_count);
+        const std::string what = "sweep " + id + " (" + s.first.sweep.description + ") lacks shard(s) " + missing +
+                                 " of " + std::to_string(s.first.shard_count);
         if (!partial) throw hybrid::usage_error("merge: " + what + "; --partial merges the shards that are there");
         warn << "hybrid-bench merge: " << what << "; merging the others\n";
     }

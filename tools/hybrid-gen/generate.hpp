@@ -28,25 +28,26 @@ struct refusal : std::runtime_error {
 
 struct options {
     std::uint64_t seed = 1;
-    std::string name;             ///< the instance's name
-    int slack = 0;                ///< horizon = smallest feasible makespan + slack
-    int max_horizon = 13;         ///< the largest makespan searched
-    int attempts = 20;            ///< draws before refusing
-    double timeout = 60;          ///< wall seconds for each makespan search
-    bool allow_infeasible = false;  ///< write the first draw even without a feasible plan
+    std::string name;              ///< the instance's name
+    int slack = 0;                 ///< horizon = smallest feasible makespan + slack
+    int max_horizon = 13;          ///< the largest makespan searched
+    int attempts = 20;             ///< draws before refusing
+    double timeout = 60;           ///< wall seconds for each makespan search
+    bool allow_infeasible = false; ///< write the first draw even without a feasible plan
 };
 
 struct generated {
-    std::string text;       ///< the instance file, one line, no newline
+    std::string text; ///< the instance file, one line, no newline
     int horizon = 0;
-    int min_makespan = -1;  ///< -1: no feasible plan within max_horizon (only with allow_infeasible)
-    int draws = 0;          ///< draws made, the written one included
+    int min_makespan = -1; ///< -1: no feasible plan within max_horizon (only with allow_infeasible)
+    int draws = 0;         ///< draws made, the written one included
     double seconds = 0;
 };
 
 /// The planners that decide the makespans: L_leg precomputed and L_bal interleaved;
 /// both manipulation checks interleaved (few distinct inputs are ever asked).
-using legged_planner = hybrid::planner<legged::domain, hybrid::Pre<legged::leg_reach>, hybrid::Interleaved<legged::balance>>;
+using legged_planner =
+    hybrid::planner<legged::domain, hybrid::Pre<legged::leg_reach>, hybrid::Interleaved<legged::balance>>;
 using manipulation_planner = hybrid::planner<manipulation::domain, hybrid::Interleaved<manipulation::robots_check>,
                                              hybrid::Interleaved<manipulation::payload_check>>;
 
@@ -67,7 +68,9 @@ template <class Instance, class Parse> std::string checked_text(const Instance& 
 
 template <class Planner, class Draw, class Parse> generated generate(const options& o, Draw draw, Parse parse) {
     const auto start = std::chrono::steady_clock::now();
-    const auto seconds = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+    const auto seconds = [&] {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    };
     const auto undecided = [&](const std::string& what, int draw_number) {
         return refusal(o.name + ": " + what + " did not finish within --timeout " + nlohmann::json(o.timeout).dump() +
                        " s (seed " + std::to_string(o.seed) + ", draw " + std::to_string(draw_number) +
@@ -77,7 +80,7 @@ template <class Planner, class Draw, class Parse> generated generate(const optio
     int valid_draws = 0;
     for (int k = 1; k <= o.attempts; ++k) {
         auto in = draw(rng);
-        if (!in) continue;  // no valid initial state in this draw
+        if (!in) continue; // no valid initial state in this draw
         ++valid_draws;
         in->name = o.name;
         const makespan_answer smallest = smallest_feasible_makespan<Planner>(*in, o.max_horizon, o.timeout);
@@ -104,7 +107,8 @@ template <class Planner, class Draw, class Parse> generated generate(const optio
 } // namespace detail
 
 inline generated generate_legged(const options& o, const legged_params& p) {
-    return detail::generate<legged_planner>(o, [&](random& rng) { return draw_legged(p, rng); }, &legged::parse_instance);
+    return detail::generate<legged_planner>(
+        o, [&](random& rng) { return draw_legged(p, rng); }, &legged::parse_instance);
 }
 
 inline generated generate_manipulation(const options& o, const manipulation_params& p) {
@@ -114,8 +118,8 @@ inline generated generate_manipulation(const options& o, const manipulation_para
     if (robots_near_threshold(probe))
         throw refusal(o.name + ": on a " + std::to_string(p.width) + "x" + std::to_string(p.height) +
                       " table some end-effector pair lies within 1e-7 of L_rob's threshold; choose another size");
-    return detail::generate<manipulation_planner>(o, [&](random& rng) { return draw_manipulation(p, rng); },
-                                                  &manipulation::parse_instance);
+    return detail::generate<manipulation_planner>(
+        o, [&](random& rng) { return draw_manipulation(p, rng); }, &manipulation::parse_instance);
 }
 
 } // namespace hybrid_gen

@@ -6,12 +6,13 @@
 namespace hybrid_gen {
 
 struct makespan_answer {
-    int makespan = -1;  ///< the smallest feasible makespan; -1: none within the bound
+    int makespan = -1; ///< the smallest feasible makespan; -1: none within the bound
     bool timed_out = false;
 };
 
 /// The smallest makespan in 0..max with a feasible plan, by Planner (FIRST).
-template <class Planner, class Instance> makespan_answer smallest_feasible_makespan(const Instance& in, int max, double timeout) {
+template <class Planner, class Instance>
+makespan_answer smallest_feasible_makespan(const Instance& in, int max, double timeout) {
     Planner planner(in);
     const auto r = planner.solve({.mode = hybrid::mode::first, .timeout = timeout, .incremental_max = max});
     return {r.plans.empty() ? -1 : r.stats.horizon, r.stats.timed_out};

@@ -64,7 +64,7 @@ inline ordered_json to_json(const legged::instance& in) {
     j["cm"] = cell_json(in.cm);
     j["goal"] = cell_json(in.goal);
     j["horizon"] = in.horizon;
-    return j;  // the default geometry, left out
+    return j; // the default geometry, left out
 }
 
 inline ordered_json to_json(const manipulation::instance& in) {
@@ -97,7 +97,7 @@ inline ordered_json to_json(const manipulation::instance& in) {
         j["obstacles"].push_back(c);
     }
     j["horizon"] = in.horizon;
-    return j;  // the default geometry, left out
+    return j; // the default geometry, left out
 }
 
 } // namespace hybrid_gen

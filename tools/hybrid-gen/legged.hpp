@@ -16,8 +16,8 @@ namespace hybrid_gen {
 
 struct legged_params {
     int width = 10, height = 10;
-    double density = 0.2;  ///< probability that a cell is blocked
-    range distance{2, 4};  ///< Chebyshev distance from the CM's cell to the goal
+    double density = 0.2; ///< probability that a cell is blocked
+    range distance{2, 4}; ///< Chebyshev distance from the CM's cell to the goal
 };
 
 /// Whether some three or four of `cells` balance a CM over `cm`, trying every
@@ -75,7 +75,9 @@ inline std::optional<legged::instance> draw_legged(const legged_params& p, rando
         if (rng.chance(p.density)) in.blocked.push_back(in.cell_at(i));
     // A CM over the grid's border is never strictly inside the legs' hull.
     if (in.width < 3 || in.height < 3) return std::nullopt;
-    const auto interior = [&](legged::cell c) { return 0 < c.x && c.x < in.width - 1 && 0 < c.y && c.y < in.height - 1; };
+    const auto interior = [&](legged::cell c) {
+        return 0 < c.x && c.x < in.width - 1 && 0 < c.y && c.y < in.height - 1;
+    };
     in.cm = {rng.between(1, in.width - 2), rng.between(1, in.height - 2)};
 
     std::vector<legged::cell> near = cells_in_reach(in, in.cm);
@@ -91,7 +93,8 @@ inline std::optional<legged::instance> draw_legged(const legged_params& p, rando
     const int d = rng.between(p.distance.lo, p.distance.hi);
     std::vector<legged::cell> goals;
     for (int i = 0; i < in.cells(); ++i)
-        if (const auto c = in.cell_at(i); interior(c) && std::max(std::abs(c.x - in.cm.x), std::abs(c.y - in.cm.y)) == d)
+        if (const auto c = in.cell_at(i);
+            interior(c) && std::max(std::abs(c.x - in.cm.x), std::abs(c.y - in.cm.y)) == d)
             goals.push_back(c);
     if (goals.empty()) return std::nullopt;
     in.goal = goals[rng.between(0, int(goals.size()) - 1)];

@@ -80,7 +80,8 @@ range range_of(std::string_view flag, std::string_view text, int lo, int hi) {
     const auto r = parse_range(text);
     if (!r) fail(std::string(flag) + " expects N or LO-HI with LO <= HI, not '" + std::string(text) + "'");
     if (r->lo < lo || r->hi > hi)
-        fail(std::string(flag) + " " + std::string(text) + " is not within [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+        fail(std::string(flag) + " " + std::string(text) + " is not within [" + std::to_string(lo) + ", " +
+             std::to_string(hi) + "]");
     return *r;
 }
 
@@ -116,36 +117,53 @@ request parse_command_line(int argc, char** argv) {
             continue;
         }
         static const std::set<std::string_view> with_value{
-            "--domain", "--seed", "--count", "--out", "--prefix", "--width", "--height", "--density", "--distance",
-            "--rods", "--obstacles", "--carry", "--slack", "--max-horizon", "--attempts", "--timeout"};
+            "--domain",   "--seed", "--count",     "--out",   "--prefix", "--width",       "--height",   "--density",
+            "--distance", "--rods", "--obstacles", "--carry", "--slack",  "--max-horizon", "--attempts", "--timeout"};
         if (!with_value.contains(flag)) fail("unknown option '" + std::string(flag) + "'");
         if (i + 1 == argc) fail(std::string(flag) + " needs a value");
         const std::string_view v = argv[++i];
         if (flag == "--domain") {
-            if (v != "legged" && v != "manipulation") fail("--domain expects legged or manipulation, not '" + std::string(v) + "'");
+            if (v != "legged" && v != "manipulation")
+                fail("--domain expects legged or manipulation, not '" + std::string(v) + "'");
             r.domain = v;
-        } else if (flag == "--seed") r.seed = number<std::uint64_t>(flag, v, 0, 1'000'000'000);
-        else if (flag == "--count") r.count = number(flag, v, 1, 10'000);
-        else if (flag == "--out") r.out = v;
+        } else if (flag == "--seed")
+            r.seed = number<std::uint64_t>(flag, v, 0, 1'000'000'000);
+        else if (flag == "--count")
+            r.count = number(flag, v, 1, 10'000);
+        else if (flag == "--out")
+            r.out = v;
         else if (flag == "--prefix") {
-            if (v.empty() || v.find_first_of("/\\") != std::string_view::npos) fail("--prefix must be a non-empty name without '/'");
+            if (v.empty() || v.find_first_of("/\\") != std::string_view::npos)
+                fail("--prefix must be a non-empty name without '/'");
             r.prefix = v;
-        } else if (flag == "--width") width = number(flag, v, 2, 100);
-        else if (flag == "--height") height = number(flag, v, 2, 100);
-        else if (flag == "--density") density = number(flag, v, 0.0, 0.9);
-        else if (flag == "--distance") r.legged.distance = range_of(flag, v, 1, 100), legged_only.insert(flag);
-        else if (flag == "--rods") r.manipulation.rods = number(flag, v, 1, 20), manipulation_only.insert(flag);
-        else if (flag == "--obstacles") r.manipulation.obstacles = number(flag, v, 0, 50), manipulation_only.insert(flag);
-        else if (flag == "--carry") r.manipulation.carry = range_of(flag, v, 1, 100), manipulation_only.insert(flag);
-        else if (flag == "--slack") r.opt.slack = number(flag, v, 0, 100);
-        else if (flag == "--max-horizon") r.opt.max_horizon = number(flag, v, 0, 200), max_horizon_given = true;
-        else if (flag == "--attempts") r.opt.attempts = number(flag, v, 1, 10'000);
-        else if (flag == "--timeout") r.opt.timeout = number(flag, v, 0.001, 1e6);
+        } else if (flag == "--width")
+            width = number(flag, v, 2, 100);
+        else if (flag == "--height")
+            height = number(flag, v, 2, 100);
+        else if (flag == "--density")
+            density = number(flag, v, 0.0, 0.9);
+        else if (flag == "--distance")
+            r.legged.distance = range_of(flag, v, 1, 100), legged_only.insert(flag);
+        else if (flag == "--rods")
+            r.manipulation.rods = number(flag, v, 1, 20), manipulation_only.insert(flag);
+        else if (flag == "--obstacles")
+            r.manipulation.obstacles = number(flag, v, 0, 50), manipulation_only.insert(flag);
+        else if (flag == "--carry")
+            r.manipulation.carry = range_of(flag, v, 1, 100), manipulation_only.insert(flag);
+        else if (flag == "--slack")
+            r.opt.slack = number(flag, v, 0, 100);
+        else if (flag == "--max-horizon")
+            r.opt.max_horizon = number(flag, v, 0, 200), max_horizon_given = true;
+        else if (flag == "--attempts")
+            r.opt.attempts = number(flag, v, 1, 10'000);
+        else if (flag == "--timeout")
+            r.opt.timeout = number(flag, v, 0.001, 1e6);
     }
     if (r.domain.empty()) fail("--domain is required (legged or manipulation)");
     const bool legged = r.domain == "legged";
     for (auto f : legged ? manipulation_only : legged_only)
-        fail(std::string(f) + " is a " + (legged ? "manipulation" : "legged") + " option, not for --domain " + r.domain);
+        fail(std::string(f) + " is a " + (legged ? "manipulation" : "legged") + " option, not for --domain " +
+             r.domain);
     if (r.count > 1 && r.out.empty()) fail("--count " + std::to_string(r.count) + " needs --out DIR");
     if (r.prefix.empty()) r.prefix = legged ? "gl" : "gm";
     if (!max_horizon_given) r.opt.max_horizon = legged ? 13 : 20;
@@ -181,12 +199,17 @@ int main(int argc, char** argv) {
             options o = r.opt;
             o.seed = r.seed + std::uint64_t(k);
             o.name = name_of(r.prefix, o.seed);
-            const generated g = r.domain == "legged" ? generate_legged(o, r.legged) : generate_manipulation(o, r.manipulation);
+            const generated g =
+                r.domain == "legged" ? generate_legged(o, r.legged) : generate_manipulation(o, r.manipulation);
             std::cerr << o.name << ": seed " << o.seed << ", horizon " << g.horizon << ", smallest feasible makespan "
-                      << (g.min_makespan >= 0 ? std::to_string(g.min_makespan) : "none within " + std::to_string(o.max_horizon))
-                      << ", draw " << g.draws << ", " << nlohmann::json(std::round(g.seconds * 100) / 100).dump() << " s\n";
-            if (r.out.empty()) std::cout << g.text << '\n';
-            else write_file(std::filesystem::path(r.out) / (o.name + ".json"), g.text);
+                      << (g.min_makespan >= 0 ? std::to_string(g.min_makespan)
+                                              : "none within " + std::to_string(o.max_horizon))
+                      << ", draw " << g.draws << ", " << nlohmann::json(std::round(g.seconds * 100) / 100).dump()
+                      << " s\n";
+            if (r.out.empty())
+                std::cout << g.text << '\n';
+            else
+                write_file(std::filesystem::path(r.out) / (o.name + ".json"), g.text);
         }
     } catch (const refusal& e) {
         std::cerr << "hybrid-gen: refused: " << e.what() << '\n';

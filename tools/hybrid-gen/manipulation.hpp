@@ -21,10 +21,10 @@ namespace hybrid_gen {
 
 struct manipulation_params {
     int width = 11, height = 11;
-    double density = 0.03;  ///< probability that a cell is blocked
+    double density = 0.03; ///< probability that a cell is blocked
     int rods = 1;
     int obstacles = 3;
-    range carry{2, 4};  ///< each rod's translation, in 4-neighbour steps
+    range carry{2, 4}; ///< each rod's translation, in 4-neighbour steps
 };
 
 inline constexpr double threshold_margin = 1e-7;
@@ -66,7 +66,8 @@ inline bool robots_near_threshold(const manipulation::instance& in) {
 inline bool payload_near_threshold(const manipulation::instance& in, const manipulation::obstacle& o) {
     for (int i = 0; i < in.cells(); ++i)
         for (int k = 0; k < in.cells(); ++k) {
-            const double d = hybrid::geometry::segment_distance(in.point(in.cell_at(i)), in.point(in.cell_at(k)), o.p, o.q);
+            const double d =
+                hybrid::geometry::segment_distance(in.point(in.cell_at(i)), in.point(in.cell_at(k)), o.p, o.q);
             if (std::abs(d - (in.geo.rod_radius + o.radius)) < threshold_margin) return true;
         }
     return false;
@@ -142,7 +143,8 @@ inline std::optional<manipulation::instance> draw_manipulation(const manipulatio
             const auto o = draw_obstacle(in, rng);
             placed = !payload_near_threshold(in, o);
             for (const auto& r : in.rods)
-                placed = placed && manipulation::rod_clear_of(in.point(r.cells[0]), in.point(r.cells[1]), in.geo.rod_radius, o);
+                placed = placed &&
+                         manipulation::rod_clear_of(in.point(r.cells[0]), in.point(r.cells[1]), in.geo.rod_radius, o);
             if (placed) in.obstacles.push_back(o);
         }
         if (!placed) return std::nullopt;

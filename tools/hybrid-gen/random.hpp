@@ -23,7 +23,7 @@ public:
     int between(int lo, int hi) {
         if (hi < lo) throw std::logic_error("random::between: empty range");
         const std::uint64_t n = std::uint64_t(hi) - std::uint64_t(lo) + 1;
-        const std::uint64_t limit = ~std::uint64_t{0} - (~std::uint64_t{0} % n);  // unbiased: reject the tail
+        const std::uint64_t limit = ~std::uint64_t{0} - (~std::uint64_t{0} % n); // unbiased: reject the tail
         std::uint64_t x;
         do x = next();
         while (x >= limit);

@@ -28,9 +28,9 @@ void print_cell_pair_table(std::ostream& out, int width, int height, Passes pass
     for (const auto& c : checks) known += (known.empty() ? "" : ", ") + c;
     for (const auto& c : checks)
         if (c == name)
-            throw hybrid::usage_error("--dump-check: check '" + name +
-                                      "' is not a two-cell check, it has no x0 y0 x1 y1 table (two-cell checks: " +
-                                      two_cell_checks + ")");
+            throw hybrid::usage_error(
+                "--dump-check: check '" + name +
+                "' is not a two-cell check, it has no x0 y0 x1 y1 table (two-cell checks: " + two_cell_checks + ")");
     throw hybrid::usage_error("--dump-check: the domain has no check '" + name + "' (its checks: " + known + ")");
 }
 

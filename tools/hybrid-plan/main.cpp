@@ -20,7 +20,8 @@ namespace {
 
 using namespace hybrid_plan;
 
-constexpr const char* about_text = R"(Plans a legged or manipulation instance (the file's "domain" field) with a strategy
+constexpr const char* about_text =
+    R"(Plans a legged or manipulation instance (the file's "domain" field) with a strategy
 per low-level check, and prints one JSON object: the plans' statistics (time_first,
 time_all, ll_time, ll_count, infeasible_first, infeasible_all, plans, feasible_pct,
 peak_rss_mb, timed_out), per check and search statistics, instance, strategy, mode
@@ -28,7 +29,8 @@ and horizon.)";
 
 /// The `domain` field of the instance file, checked before its domain's loader runs.
 std::string domain_of(const nlohmann::json& file, const std::string& path) {
-    if (!file.is_object()) strict_json::fail(path, "(top level)", "expected an object, got " + strict_json::type_of(file));
+    if (!file.is_object())
+        strict_json::fail(path, "(top level)", "expected an object, got " + strict_json::type_of(file));
     const auto it = file.find("domain");
     if (it == file.end()) strict_json::fail(path, "domain", "missing required field");
     const std::string domain = strict_json::to_string(*it, path, "domain");

@@ -20,9 +20,11 @@ int hybrid_plan::run_manipulation(const nlohmann::json& file, const request& r) 
                       const hybrid::plan& p) { hybrid::render::write_rendering(path, i, g, p); };
     hooks.dump_check = [](const std::string& name, const manipulation::instance& i, std::ostream& out) {
         if (name == "rob")
-            print_cell_pair_table<cell>(out, i.width, i.height, [&](cell ee0, cell ee1) { return manipulation::robots_clear(i, ee0, ee1); });
+            print_cell_pair_table<cell>(out, i.width, i.height,
+                                        [&](cell ee0, cell ee1) { return manipulation::robots_clear(i, ee0, ee1); });
         else if (name == "pay")
-            print_cell_pair_table<cell>(out, i.width, i.height, [&](cell a, cell b) { return manipulation::payload_clear(i, a, b); });
+            print_cell_pair_table<cell>(out, i.width, i.height,
+                                        [&](cell a, cell b) { return manipulation::payload_clear(i, a, b); });
         else
             refuse_dump_check(name, hybrid::check_names<manipulation::domain>(), "rob, pay");
     };

@@ -38,8 +38,8 @@ inline frame legged_frame(const legged::instance& in, const state_reader<legged:
         feet.push_back(in.cell_at(s.value<legged::leg_at>(l)));
         if (s.holds<legged::grounded>(l)) grounded.push_back(feet.back());
     }
-    const double reach = std::sqrt(std::max(0.0, in.geo.leg_length * in.geo.leg_length -
-                                                     in.geo.body_height * in.geo.body_height));
+    const double reach =
+        std::sqrt(std::max(0.0, in.geo.leg_length * in.geo.leg_length - in.geo.body_height * in.geo.body_height));
     f.shapes.push_back(circle(at(cm), reach, "reach"));
     if (auto hull = hull_of(grounded); hull.size() >= 3)
         f.shapes.push_back(polygon(std::move(hull), legged::balanced(grounded, cm) ? "support" : "support fail"));
@@ -56,8 +56,8 @@ inline frame legged_frame(const legged::instance& in, const state_reader<legged:
 /// The scene of plan `p` of instance `in` (lowered as `g`).
 inline scene legged_scene(const legged::instance& in, const model::ground_problem& g, const plan& p) {
     scene sc;
-    sc.title = "legged" + (in.name.empty() ? std::string() : " " + in.name) + ": " + std::to_string(p.steps.size()) +
-               " steps";
+    sc.title =
+        "legged" + (in.name.empty() ? std::string() : " " + in.name) + ": " + std::to_string(p.steps.size()) + " steps";
     sc.area = {-1.3, -1.3, in.width - 0.5, in.height - 0.5, 48};
     for (int x = 0; x < in.width; ++x)
         for (int y = 0; y < in.height; ++y)

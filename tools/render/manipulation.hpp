@@ -40,8 +40,8 @@ inline frame manipulation_frame(const manipulation::instance& in, const state_re
         const std::string robot = " r" + std::to_string(r);
         const point shoulder = on_table(in.robots[r].shoulder), hand = on_table(in.point(ee[r]));
         if (auto pose = manipulation::reach(in, r, ee[r])) {
-            f.shapes.push_back(polyline({shoulder, on_table(pose->elbow), hand}, "arm" + robot + (arms_ok ? "" : " fail"),
-                                        arms_ok ? 0.25 * in.geo.cell : 0));
+            f.shapes.push_back(polyline({shoulder, on_table(pose->elbow), hand},
+                                        "arm" + robot + (arms_ok ? "" : " fail"), arms_ok ? 0.25 * in.geo.cell : 0));
             f.shapes.push_back(circle(on_table(pose->elbow), 0.15 * in.geo.cell, "joint"));
         } else {
             f.shapes.push_back(polyline({shoulder, hand}, "arm fail"));
@@ -63,25 +63,27 @@ inline scene manipulation_scene(const manipulation::instance& in, const model::g
     const double c = in.geo.cell;
     view& v = sc.area;
     v = {-c, -c, (in.width - 0.5) * c, (in.height - 0.5) * c, 1};
-    for (const auto& r : in.robots) {  // the shoulders sit beside the table
+    for (const auto& r : in.robots) { // the shoulders sit beside the table
         v.min_x = std::min(v.min_x, r.shoulder.x() - c), v.max_x = std::max(v.max_x, r.shoulder.x() + c);
         v.min_y = std::min(v.min_y, r.shoulder.y() - c), v.max_y = std::max(v.max_y, r.shoulder.y() + c);
     }
     v.scale = 40 / c;
     for (int x = 0; x < in.width; ++x)
         for (int y = 0; y < in.height; ++y)
-            sc.background.push_back(square(detail::on_table(in.point({x, y})), c, in.is_blocked({x, y}) ? "blocked" : "cell"));
-    for (int x = 0; x < in.width; ++x)
-        sc.background.push_back(text({x * c, -0.75 * c}, std::to_string(x), "axis"));
-    for (int y = 0; y < in.height; ++y)
-        sc.background.push_back(text({-0.75 * c, y * c}, std::to_string(y), "axis"));
+            sc.background.push_back(
+                square(detail::on_table(in.point({x, y})), c, in.is_blocked({x, y}) ? "blocked" : "cell"));
+    for (int x = 0; x < in.width; ++x) sc.background.push_back(text({x * c, -0.75 * c}, std::to_string(x), "axis"));
+    for (int y = 0; y < in.height; ++y) sc.background.push_back(text({-0.75 * c, y * c}, std::to_string(y), "axis"));
     for (const auto& o : in.obstacles) {
         const point p = detail::on_table(o.p), q = detail::on_table(o.q);
-        if (p.x == q.x && p.y == q.y) sc.background.push_back(circle(p, o.radius, "obstacle"));
-        else sc.background.push_back(polyline({p, q}, "obstacle", 2 * o.radius));
+        if (p.x == q.x && p.y == q.y)
+            sc.background.push_back(circle(p, o.radius, "obstacle"));
+        else
+            sc.background.push_back(polyline({p, q}, "obstacle", 2 * o.radius));
     }
     for (int o = 0; o < static_cast<int>(in.rods.size()); ++o)
-        for (auto cell : in.rods[o].goal) sc.background.push_back(square(detail::on_table(in.point(cell)), 0.8 * c, "rod-goal"));
+        for (auto cell : in.rods[o].goal)
+            sc.background.push_back(square(detail::on_table(in.point(cell)), 0.8 * c, "rod-goal"));
     for (const auto& r : in.robots) sc.background.push_back(circle(detail::on_table(r.shoulder), 0.2 * c, "shoulder"));
     sc.legend = {"grey: blocked cells; purple: obstacles seen from above; dashed brown squares: the rods' goal cells",
                  "arms 0 (blue) and 1 (orange), not to width: shoulder (black), elbow (white dot, elbow-up inverse "

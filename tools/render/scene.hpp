@@ -17,11 +17,11 @@ enum class shape_kind { polygon, polyline, circle, text };
 /// One drawing element. `style` names CSS classes of svg.hpp's stylesheet.
 struct shape {
     shape_kind kind = shape_kind::polygon;
-    std::vector<point> points;  ///< the vertices; a circle's or a text's anchor is points[0]
-    double radius = 0;          ///< circle radius, world units
-    double width = 0;           ///< stroke width of a polyline in world units (0: the style's own)
+    std::vector<point> points; ///< the vertices; a circle's or a text's anchor is points[0]
+    double radius = 0;         ///< circle radius, world units
+    double width = 0;          ///< stroke width of a polyline in world units (0: the style's own)
     std::string style;
-    std::string text;           ///< text shapes only
+    std::string text; ///< text shapes only
 };
 
 inline shape polygon(std::vector<point> pts, std::string style) {
@@ -30,7 +30,9 @@ inline shape polygon(std::vector<point> pts, std::string style) {
 inline shape polyline(std::vector<point> pts, std::string style, double width = 0) {
     return {shape_kind::polyline, std::move(pts), 0, width, std::move(style), {}};
 }
-inline shape circle(point c, double r, std::string style) { return {shape_kind::circle, {c}, r, 0, std::move(style), {}}; }
+inline shape circle(point c, double r, std::string style) {
+    return {shape_kind::circle, {c}, r, 0, std::move(style), {}};
+}
 inline shape text(point at, std::string s, std::string style) {
     return {shape_kind::text, {at}, 0, 0, std::move(style), std::move(s)};
 }
@@ -52,16 +54,16 @@ struct view {
 
 /// One state of the plan's history.
 struct frame {
-    std::string caption;  ///< which step led here and its actions
+    std::string caption; ///< which step led here and its actions
     std::vector<shape> shapes;
 };
 
 struct scene {
     std::string title;
     view area;
-    std::vector<shape> background;  ///< drawn under every frame
-    std::vector<frame> frames;      ///< S_0 .. S_n
-    std::vector<std::string> legend;  ///< one line per drawn element kind
+    std::vector<shape> background;   ///< drawn under every frame
+    std::vector<frame> frames;       ///< S_0 .. S_n
+    std::vector<std::string> legend; ///< one line per drawn element kind
 };
 
 } // namespace hybrid::render

@@ -47,12 +47,23 @@ inline constexpr std::string_view stylesheet = R"css(
 inline std::string escape_xml(std::string_view s) {
     std::string out;
     for (char c : s) switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
-        case '"': out += "&quot;"; break;
-        case '\'': out += "&#39;"; break;
-        default: out += c;
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
+        case '"':
+            out += "&quot;";
+            break;
+        case '\'':
+            out += "&#39;";
+            break;
+        default:
+            out += c;
         }
     return out;
 }
@@ -79,7 +90,8 @@ inline std::string svg_element(const view& v, const shape& s) {
     const std::string cls = " class=\"" + escape_xml(s.style) + "\"";
     const point p = s.points.empty() ? point{} : v.to_pixels(s.points[0]);
     switch (s.kind) {
-    case shape_kind::polygon: return "<polygon" + cls + " points=\"" + detail::pixel_points(v, s.points) + "\"/>";
+    case shape_kind::polygon:
+        return "<polygon" + cls + " points=\"" + detail::pixel_points(v, s.points) + "\"/>";
     case shape_kind::polyline: {
         std::string width = s.width > 0 ? " style=\"stroke-width:" + detail::number(s.width * v.scale) + "px\"" : "";
         return "<polyline" + cls + width + " points=\"" + detail::pixel_points(v, s.points) + "\"/>";
@@ -108,10 +120,10 @@ inline std::string svg_frame(const scene& sc, std::size_t k) {
     const view& v = sc.area;
     const std::string w = detail::number(v.pixel_width()), h = detail::number(v.pixel_height() + caption_band);
     std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
-                      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + w + "\" height=\"" + h +
-                      "\" viewBox=\"0 0 " + w + " " + h + "\">\n<title>" + escape_xml(sc.title) + " — " +
-                      escape_xml(sc.frames[k].caption) + "</title>\n<style>" + std::string(stylesheet) +
-                      "</style>\n<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
+                      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
+                      w + "\" height=\"" + h + "\" viewBox=\"0 0 " + w + " " + h + "\">\n<title>" +
+                      escape_xml(sc.title) + " — " + escape_xml(sc.frames[k].caption) + "</title>\n<style>" +
+                      std::string(stylesheet) + "</style>\n<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n";
     out += svg_elements(v, sc.background);
     out += svg_elements(v, sc.frames[k].shapes);
     out += "<text class=\"caption\" x=\"8\" y=\"" + detail::number(v.pixel_height() + caption_band * 0.65) + "\">" +

@@ -42,16 +42,15 @@ template <fixed_string Label, class Planner> struct labelled {
 };
 
 /// What the benchmark needs of a planner type.
-template <class P, class D>
-concept bench_planner = requires(const typename D::instance& in, const solve_options& opt) {
+template <class P, class D> concept bench_planner = requires(const typename D::instance& in, const solve_options& opt) {
     { P::strategies() } -> std::same_as<strategy::strategy_table>;
     { P(in).solve(opt).stats } -> std::convertible_to<statistics>;
 };
 
 /// One configuration, as a run-time value.
 template <class Instance> struct configuration {
-    std::string label;  ///< "PRE+INT", the name tables and --configs use
-    std::string spec;   ///< "leg=pre,bal=int", the hybrid-plan --strategy form
+    std::string label; ///< "PRE+INT", the name tables and --configs use
+    std::string spec;  ///< "leg=pre,bal=int", the hybrid-plan --strategy form
     std::function<statistics(const Instance&, const solve_options&)> run;
 };
 
@@ -78,13 +77,15 @@ template <class D, class Types> std::vector<configuration<typename D::instance>>
             label = std::string(element::label);
         else
             label = configuration_label(table);
-        out.push_back({label, configuration_spec(table, check_names<D>()),
-                       [](const typename D::instance& in, const solve_options& opt) { return P(in).solve(opt).stats; }});
+        out.push_back(
+            {label, configuration_spec(table, check_names<D>()),
+             [](const typename D::instance& in, const solve_options& opt) { return P(in).solve(opt).stats; }});
     });
     for (std::size_t i = 0; i < out.size(); ++i)
         for (std::size_t j = 0; j < i; ++j)
             if (out[i].label == out[j].label)
-                throw usage_error("hybrid::bench::configurations: two configurations are labelled '" + out[i].label + "'");
+                throw usage_error("hybrid::bench::configurations: two configurations are labelled '" + out[i].label +
+                                  "'");
     return out;
 }
 

@@ -11,8 +11,8 @@
 // the code inlined from these headers stays silent and the user's own code
 // keeps every warning.
 #if defined(__GNUC__) && !defined(__clang__)
-#define HYBRID_GCC_FALSE_POSITIVES_OFF                                                                  \
-    _Pragma("GCC diagnostic push") _Pragma("GCC diagnostic ignored \"-Wstringop-overflow\"")           \
+#define HYBRID_GCC_FALSE_POSITIVES_OFF                                                                                 \
+    _Pragma("GCC diagnostic push") _Pragma("GCC diagnostic ignored \"-Wstringop-overflow\"")                           \
         _Pragma("GCC diagnostic ignored \"-Wrestrict\"") _Pragma("GCC diagnostic ignored \"-Warray-bounds\"")
 #define HYBRID_GCC_FALSE_POSITIVES_ON _Pragma("GCC diagnostic pop")
 #else

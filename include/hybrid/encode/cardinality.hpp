@@ -31,9 +31,9 @@ template <clause_sink S> sat::lit ladder(S& s, std::span<const sat::lit> x, bool
     sat::lit prev = x[0];
     for (std::size_t i = 1; i < x.size(); ++i) {
         sat::lit cur = sat::lit::positive(s.new_var());
-        clause(s, {~x[i], cur});            // x_i -> s_i
-        clause(s, {~prev, cur});            // s_{i-1} -> s_i
-        clause(s, {~cur, prev, x[i]});      // s_i -> s_{i-1} ∨ x_i
+        clause(s, {~x[i], cur});       // x_i -> s_i
+        clause(s, {~prev, cur});       // s_{i-1} -> s_i
+        clause(s, {~cur, prev, x[i]}); // s_i -> s_{i-1} ∨ x_i
         if (at_most_one) clause(s, {~prev, ~x[i]});
         prev = cur;
     }
@@ -42,8 +42,7 @@ template <clause_sink S> sat::lit ladder(S& s, std::span<const sat::lit> x, bool
 
 /// The literal of a ∧ b ∧ … defined exactly (f <-> conjunction); `scratch`
 /// is reused for the long clause so that a hot encoding loop does not allocate.
-template <clause_sink S>
-sat::lit conjunction(S& s, std::span<const sat::lit> x, std::vector<sat::lit>& scratch) {
+template <clause_sink S> sat::lit conjunction(S& s, std::span<const sat::lit> x, std::vector<sat::lit>& scratch) {
     if (x.size() == 1) return x[0];
     sat::lit f = sat::lit::positive(s.new_var());
     scratch.assign(1, f);
@@ -87,7 +86,7 @@ public:
 
 private:
     template <clause_sink S> void add_row(S& s) {
-        std::size_t j = rows_.size() + 1;  // this row counts "at least j"
+        std::size_t j = rows_.size() + 1; // this row counts "at least j"
         std::vector<sat::lit> row(x_.size(), sat::no_lit);
         for (std::size_t i = j - 1; i < x_.size(); ++i) {
             if (j == 1 && i == 0) {
@@ -95,19 +94,19 @@ private:
                 continue;
             }
             sat::lit r = sat::lit::positive(s.new_var());
-            bool has_prev = i > j - 1;          // R[j][i-1] exists (else it is false)
+            bool has_prev = i > j - 1; // R[j][i-1] exists (else it is false)
             sat::lit a = has_prev ? row[i - 1] : sat::no_lit;
-            if (j == 1) {                       // R <-> A ∨ x
+            if (j == 1) { // R <-> A ∨ x
                 clause(s, {~x_[i], r});
                 clause(s, {~a, r});
                 clause(s, {~r, a, x_[i]});
             } else {
                 sat::lit b = rows_[j - 2][i - 1];
-                clause(s, {~b, ~x_[i], r});     // B ∧ x -> R
+                clause(s, {~b, ~x_[i], r}); // B ∧ x -> R
                 if (has_prev) {
-                    clause(s, {~a, r});         // A -> R
-                    clause(s, {~r, a, b});      // R -> A ∨ B
-                    clause(s, {~r, a, x_[i]});  // R -> A ∨ x
+                    clause(s, {~a, r});        // A -> R
+                    clause(s, {~r, a, b});     // R -> A ∨ B
+                    clause(s, {~r, a, x_[i]}); // R -> A ∨ x
                 } else {
                     clause(s, {~r, b});
                     clause(s, {~r, x_[i]});

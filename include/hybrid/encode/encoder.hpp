@@ -140,7 +140,8 @@ private:
         state_base_.push_back(fresh_block(s, g_->num_atoms));
         std::vector<sat::lit> x;
         if (t == 0) {
-            for (std::int32_t a = 0; a < g_->num_atoms; ++a) clause(s, {sat::lit::make(state_var(0, a), !g_->initial[a])});
+            for (std::int32_t a = 0; a < g_->num_atoms; ++a)
+                clause(s, {sat::lit::make(state_var(0, a), !g_->initial[a])});
         } else {
             for (const auto& grp : g_->groups) {
                 x.clear();

@@ -9,8 +9,7 @@
 
 namespace hybrid::encode {
 
-template <class S>
-concept clause_sink = requires(S& s, std::span<const sat::lit> c) {
+template <class S> concept clause_sink = requires(S& s, std::span<const sat::lit> c) {
     { s.new_var() } -> std::convertible_to<sat::var>;
     s.add_clause(c);
 };

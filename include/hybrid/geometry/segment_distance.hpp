@@ -76,8 +76,8 @@ inline segment_closest_points closest_points(const Eigen::Vector3d& a, const Eig
 }
 
 /// The smallest Euclidean distance between a point of AB and a point of CD.
-inline double segment_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
-                               const Eigen::Vector3d& c, const Eigen::Vector3d& d) {
+inline double segment_distance(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const Eigen::Vector3d& c,
+                               const Eigen::Vector3d& d) {
     return std::sqrt(closest_points(a, b, c, d).distance_squared);
 }
 

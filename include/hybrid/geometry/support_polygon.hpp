@@ -46,8 +46,7 @@ using support_points = boost::geometry::model::multi_point<support_point, suppor
 using support_ring = boost::geometry::model::ring<support_point, true, true, support_storage>;
 
 // Twice the signed area of the triangle (o, a, b); exact for small integer coordinates.
-inline double cross(const std::array<double, 2>& o, const std::array<double, 2>& a,
-                    const std::array<double, 2>& b) {
+inline double cross(const std::array<double, 2>& o, const std::array<double, 2>& a, const std::array<double, 2>& b) {
     return (a[0] - o[0]) * (b[1] - o[1]) - (a[1] - o[1]) * (b[0] - o[0]);
 }
 } // namespace detail
@@ -60,12 +59,11 @@ inline std::vector<std::array<double, 2>> support_hull(std::span<const std::arra
         throw hybrid::usage_error("support_hull: " + std::to_string(feet.size()) + " points, at most " +
                                   std::to_string(max_support_points));
     detail::support_points points;
-    for (const auto& f : feet)
-        points.emplace_back(f[0], f[1]);
+    for (const auto& f : feet) points.emplace_back(f[0], f[1]);
     detail::support_ring hull;
     boost::geometry::convex_hull(points, hull);
     std::vector<std::array<double, 2>> out;
-    for (std::size_t i = 0; i + 1 < hull.size(); ++i)  // the ring is closed: its last point is its first
+    for (std::size_t i = 0; i + 1 < hull.size(); ++i) // the ring is closed: its last point is its first
         out.push_back({hull[i].x(), hull[i].y()});
     return out;
 }
@@ -75,25 +73,21 @@ inline std::vector<std::array<double, 2>> support_hull(std::span<const std::arra
 /// fewer than three points, or all of them collinear (duplicates included) — contains
 /// nothing, so the answer is false. More than `max_support_points` feet is a
 /// `hybrid::usage_error`.
-inline bool strictly_inside_support(std::span<const std::array<double, 2>> feet,
-                                    std::array<double, 2> point) {
+inline bool strictly_inside_support(std::span<const std::array<double, 2>> feet, std::array<double, 2> point) {
     if (feet.size() > max_support_points)
-        throw hybrid::usage_error("strictly_inside_support: " + std::to_string(feet.size()) +
-                                  " points, at most " + std::to_string(max_support_points));
-    if (feet.size() < 3)
-        return false;
+        throw hybrid::usage_error("strictly_inside_support: " + std::to_string(feet.size()) + " points, at most " +
+                                  std::to_string(max_support_points));
+    if (feet.size() < 3) return false;
     // Boost.Geometry's hull of collinear points is a degenerate ring whose `within`
     // answer is not what "no interior" means, so decide that case here, exactly.
     bool has_interior = false;
     for (std::size_t i = 1; i < feet.size() && !has_interior; ++i)
         for (std::size_t j = i + 1; j < feet.size() && !has_interior; ++j)
             has_interior = detail::cross(feet[0], feet[i], feet[j]) != 0.0;
-    if (!has_interior)
-        return false;
+    if (!has_interior) return false;
 
     detail::support_points points;
-    for (const auto& f : feet)
-        points.emplace_back(f[0], f[1]);
+    for (const auto& f : feet) points.emplace_back(f[0], f[1]);
     detail::support_ring hull;
     boost::geometry::convex_hull(points, hull);
     return boost::geometry::within(detail::support_point(point[0], point[1]), hull);

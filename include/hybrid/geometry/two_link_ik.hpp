@@ -29,13 +29,11 @@ inline constexpr double vertical_tolerance = 1e-12;
 /// not defined and neither is "elbow up": the target is then treated as unreachable
 /// (nullopt), so a check built on this function fails rather than picking an arbitrary
 /// elbow.
-inline std::optional<Eigen::Vector3d> elbow_up(const Eigen::Vector3d& shoulder,
-                                               const Eigen::Vector3d& target,
+inline std::optional<Eigen::Vector3d> elbow_up(const Eigen::Vector3d& shoulder, const Eigen::Vector3d& target,
                                                double upper_arm, double forearm) {
     const Eigen::Vector3d v = target - shoulder;
     const double d = v.norm();
-    if (d >= upper_arm + forearm || d <= std::abs(upper_arm - forearm))
-        return std::nullopt;
+    if (d >= upper_arm + forearm || d <= std::abs(upper_arm - forearm)) return std::nullopt;
     const Eigen::Vector3d u = v / d;
     const double k = (upper_arm * upper_arm - forearm * forearm + d * d) / (2 * d);
     // |k| < upper_arm follows from the two tests above; the max only absorbs rounding.
@@ -43,8 +41,7 @@ inline std::optional<Eigen::Vector3d> elbow_up(const Eigen::Vector3d& shoulder,
     const Eigen::Vector3d z = Eigen::Vector3d::UnitZ();
     const Eigen::Vector3d up = z - z.dot(u) * u;
     const double up_norm = up.norm();
-    if (up_norm <= vertical_tolerance)
-        return std::nullopt;
+    if (up_norm <= vertical_tolerance) return std::nullopt;
     const Eigen::Vector3d w = up / up_norm;
     return Eigen::Vector3d(shoulder + k * u + h * w);
 }

@@ -13,12 +13,9 @@
 
 namespace hybrid {
 
-template <class Args> struct action {
-    using params = Args;
-};
+template <class Args> struct action { using params = Args; };
 
-template <class A>
-concept action_type = requires {
+template <class A> concept action_type = requires {
     typename A::params;
     { A::name } -> std::convertible_to<std::string_view>;
 };

@@ -36,27 +36,28 @@ namespace detail {
 template <class C> struct check_split { using type = whole_state; };
 template <class C>
     requires requires { typename C::per; }
-struct check_split<C> { using type = typename C::per; };
+struct check_split<C> {
+    using type = typename C::per;
+};
 } // namespace detail
 
 /// The object set a check is split on (whole_state when it is not split).
 template <class C> using check_split_t = typename detail::check_split<C>::type;
 
-template <class C, class Instance>
-concept check_type = requires(const Instance& in, std::span<const int> v) {
+template <class C, class Instance> concept check_type = requires(const Instance& in, std::span<const int> v) {
     { C::name } -> std::convertible_to<std::string_view>;
     { C::feasible(in, 0, v) } -> std::convertible_to<bool>;
 };
 
-template <class C> constexpr bool object_independent_v = [] {
+template <class C>
+constexpr bool object_independent_v = [] {
     if constexpr (requires { C::object_independent; })
         return static_cast<bool>(C::object_independent);
     else
         return false;
 }();
 
-template <class C, class Instance>
-concept batch_precomputed = requires(const Instance& in) {
+template <class C, class Instance> concept batch_precomputed = requires(const Instance& in) {
     { C::precompute(in, 0) } -> std::convertible_to<std::vector<std::uint8_t>>;
 };
 

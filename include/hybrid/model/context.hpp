@@ -23,8 +23,8 @@ namespace hybrid::model {
 /// Where the atoms of a fluent (or the actions of an action type) sit in the flat range.
 struct table_shape {
     std::int32_t offset = 0;
-    std::vector<int> sizes;   ///< one per parameter
-    int values = 1;           ///< value count of a functional fluent, else 1
+    std::vector<int> sizes; ///< one per parameter
+    int values = 1;         ///< value count of a functional fluent, else 1
     std::int32_t rows() const {
         std::int32_t n = 1;
         for (int s : sizes) n *= s;
@@ -101,11 +101,11 @@ template <class D> struct layout {
     }
 };
 
-#define HYBRID_REQUIRE_FLUENT(F)                                                                        \
-    static_assert(contains_v<F, typename D::fluents>,                                                   \
+#define HYBRID_REQUIRE_FLUENT(F)                                                                                       \
+    static_assert(contains_v<F, typename D::fluents>,                                                                  \
                   "hybrid: this fluent is not one of the domain's fluents (add it to Domain::fluents)")
-#define HYBRID_REQUIRE_ACTION(A)                                                                        \
-    static_assert(contains_v<A, typename D::actions>,                                                   \
+#define HYBRID_REQUIRE_ACTION(A)                                                                                       \
+    static_assert(contains_v<A, typename D::actions>,                                                                  \
                   "hybrid: this action is not one of the domain's actions (add it to Domain::actions)")
 
 /// Reading state atoms: `is<F>(args...)` (boolean) or `is<F>(args..., value)` (functional).
@@ -121,11 +121,13 @@ public:
         HYBRID_REQUIRE_FLUENT(F);
         constexpr std::size_t arity = detail::arity<typename F::params>;
         if constexpr (is_functional_v<F>) {
-            static_assert(sizeof...(Args) == arity + 1,
-                          "hybrid: is<F>(args..., value) on a functional fluent takes its arguments and then one value");
+            static_assert(
+                sizeof...(Args) == arity + 1,
+                "hybrid: is<F>(args..., value) on a functional fluent takes its arguments and then one value");
             return pick<F>(std::array<int, sizeof...(Args)>{static_cast<int>(args)...});
         } else {
-            static_assert(sizeof...(Args) == arity, "hybrid: is<F>(args...) on a boolean fluent takes exactly its arguments");
+            static_assert(sizeof...(Args) == arity,
+                          "hybrid: is<F>(args...) on a boolean fluent takes exactly its arguments");
             return {layout_->template row_atom<F>(args...), false};
         }
     }
@@ -139,7 +141,8 @@ protected:
                 throw usage_error(layout<D>::template fluent_name<F>() + ": value " + std::to_string(v) +
                                   " is outside its value set (size " + std::to_string(s.values) + ")");
             return literal{layout_->template row_atom<F>(a[I]...) + v, false};
-        }(std::make_index_sequence<N - 1>{});
+        }
+        (std::make_index_sequence<N - 1>{});
     }
 
     const layout<D>* layout_;
@@ -173,7 +176,9 @@ public:
     }
 
     /// The enabled actions of type A, optionally those whose arguments satisfy pred.
-    template <class A> std::vector<std::int32_t> all() const { return all<A>([](auto...) { return true; }); }
+    template <class A> std::vector<std::int32_t> all() const {
+        return all<A>([](auto...) { return true; });
+    }
     template <class A, class Pred> std::vector<std::int32_t> all(Pred pred) const {
         HYBRID_REQUIRE_ACTION(A);
         std::vector<std::int32_t> out;
@@ -185,7 +190,8 @@ public:
                 args[k] = rest % s.sizes[k];
                 rest /= s.sizes[k];
             }
-            if (this->ground_->enabled[s.offset + r] && call_with(pred, args, std::make_index_sequence<detail::arity<typename A::params>>{}))
+            if (this->ground_->enabled[s.offset + r] &&
+                call_with(pred, args, std::make_index_sequence<detail::arity<typename A::params>>{}))
                 out.push_back(s.offset + r);
         }
         return out;
@@ -214,7 +220,9 @@ public:
 
 private:
     template <class Pred, std::size_t... I>
-    static bool call_with(Pred& p, const std::vector<int>& a, std::index_sequence<I...>) { return p(a[I]...); }
+    static bool call_with(Pred& p, const std::vector<int>& a, std::index_sequence<I...>) {
+        return p(a[I]...);
+    }
 
     std::int32_t group_id(const std::vector<std::int32_t>& g) {
         auto& ids = (*group_ids_)[g];
@@ -234,8 +242,7 @@ public:
 /// and effects (state at t+1), each implicitly conditioned on the action.
 template <class D> class action_context : public step_context<D> {
 public:
-    action_context(const layout<D>& l, ground_problem& g, std::int32_t self)
-        : step_context<D>(l, g), self_(self) {}
+    action_context(const layout<D>& l, ground_problem& g, std::int32_t self) : step_context<D>(l, g), self_(self) {}
 
     literal self() const { return this->ground_->action(self_); }
     void require(literal l) { require_any({l}); }
@@ -254,8 +261,7 @@ public:
     /// Effect on S_{t+1}: a state literal (positive for a value of a functional fluent).
     void set(literal target) { set_when({}, target); }
     void set_when(std::initializer_list<literal> conditions, literal target) {
-        if (this->ground_->is_action(target))
-            throw usage_error("an effect must be a state literal, not an action");
+        if (this->ground_->is_action(target)) throw usage_error("an effect must be a state literal, not an action");
         for (literal c : conditions)
             if (this->ground_->is_action(c)) throw usage_error("an effect condition must be a state literal");
         this->ground_->effects.push_back({self_, std::vector<literal>(conditions), target});
@@ -270,7 +276,7 @@ template <class D> class initial_context : public state_view<D> {
 public:
     using state_view<D>::state_view;
     void set(literal l) {
-        if (l.negated) return;  // false is the default
+        if (l.negated) return; // false is the default
         this->ground_->initial[l.index] = true;
     }
 };
@@ -293,8 +299,9 @@ public:
     /// Appends the input F(args...) and returns its index among the check's inputs.
     template <class F, class... Args> int read(Args... args) {
         HYBRID_REQUIRE_FLUENT(F);
-        static_assert(sizeof...(Args) == detail::arity<typename F::params>,
-                      "hybrid: read<F>(args...) takes exactly the fluent's arguments (a functional fluent is read whole)");
+        static_assert(
+            sizeof...(Args) == detail::arity<typename F::params>,
+            "hybrid: read<F>(args...) takes exactly the fluent's arguments (a functional fluent is read whole)");
         const auto& s = layout_->template shape<F>();
         out_->inputs.push_back({layout_->template row_atom<F>(args...), is_functional_v<F> ? s.values : 0, -1});
         return static_cast<int>(out_->inputs.size()) - 1;

@@ -34,8 +34,7 @@ template <class L> struct is_list : std::false_type {};
 template <class... T> struct is_list<list<T...>> : std::true_type {};
 } // namespace detail
 
-template <class D>
-concept domain_type = requires {
+template <class D> concept domain_type = requires {
     typename D::instance;
     typename D::fluents;
     typename D::actions;
@@ -44,13 +43,26 @@ concept domain_type = requires {
 
 /// One static_assert per rule, each naming what is wrong.
 template <class D> constexpr bool check_domain() {
-    static_assert(requires { typename D::instance; }, "hybrid: a domain must name its instance type: using instance = ...;");
-    static_assert(requires { typename D::fluents; requires detail::is_list<typename D::fluents>::value; },
-                  "hybrid: a domain must list its fluents: using fluents = hybrid::list<...>;");
-    static_assert(requires { typename D::actions; requires detail::is_list<typename D::actions>::value; },
-                  "hybrid: a domain must list its actions: using actions = hybrid::list<...>;");
-    static_assert(requires { typename D::checks; requires detail::is_list<typename D::checks>::value; },
-                  "hybrid: a domain must list its checks: using checks = hybrid::list<...>; (empty if none)");
+    static_assert(
+        requires { typename D::instance; }, "hybrid: a domain must name its instance type: using instance = ...;");
+    static_assert(
+        requires {
+            typename D::fluents;
+            requires detail::is_list<typename D::fluents>::value;
+        },
+        "hybrid: a domain must list its fluents: using fluents = hybrid::list<...>;");
+    static_assert(
+        requires {
+            typename D::actions;
+            requires detail::is_list<typename D::actions>::value;
+        },
+        "hybrid: a domain must list its actions: using actions = hybrid::list<...>;");
+    static_assert(
+        requires {
+            typename D::checks;
+            requires detail::is_list<typename D::checks>::value;
+        },
+        "hybrid: a domain must list its checks: using checks = hybrid::list<...>; (empty if none)");
     // The rules on the entries only once the lists exist, so that a missing
     // list gives its one sentence rather than "no type named ...".
     if constexpr (requires {
@@ -60,11 +72,14 @@ template <class D> constexpr bool check_domain() {
                       requires detail::is_list<typename D::checks>::value;
                   }) {
         static_assert(detail::all_fluents<typename D::fluents>::value,
-                      "hybrid: every entry of Domain::fluents must derive from boolean_fluent<args<...>> or functional_fluent<args<...>, Values>");
+                      "hybrid: every entry of Domain::fluents must derive from boolean_fluent<args<...>> or "
+                      "functional_fluent<args<...>, Values>");
         static_assert(detail::all_actions<typename D::actions>::value,
-                      "hybrid: every action must derive from hybrid::action<args<...>> and have static constexpr std::string_view name");
+                      "hybrid: every action must derive from hybrid::action<args<...>> and have static constexpr "
+                      "std::string_view name");
         static_assert(detail::all_checks<typename D::checks, typename D::instance>::value,
-                      "hybrid: every check needs static constexpr std::string_view name and static bool feasible(const instance&, int object, std::span<const int> values)");
+                      "hybrid: every check needs static constexpr std::string_view name and static bool feasible(const "
+                      "instance&, int object, std::span<const int> values)");
     }
     return true;
 }

@@ -29,7 +29,8 @@ void read_inputs(const ground_check& c, Holds&& holds, std::vector<int>& values)
     c.canonicalize(values);
 }
 inline void read_inputs(const ground_check& c, const std::vector<bool>& state, std::vector<int>& values) {
-    read_inputs(c, [&](std::int32_t a) { return static_cast<bool>(state[a]); }, values);
+    read_inputs(
+        c, [&](std::int32_t a) { return static_cast<bool>(state[a]); }, values);
 }
 
 /// Whether the ground check applies (all its guards hold) in the state where

@@ -36,7 +36,8 @@ inline std::string describe_inputs(const ground_problem& g, const ground_check& 
             s += (values[i] ? "" : "!") + g.atom_names[in.first];
         } else {
             const std::string& first = g.atom_names[in.first];
-            s += c.relevant(i, values) ? g.atom_names[in.first + values[i]] : first.substr(0, first.find('=')) + "=(ignored)";
+            s += c.relevant(i, values) ? g.atom_names[in.first + values[i]]
+                                       : first.substr(0, first.find('=')) + "=(ignored)";
         }
     }
     return s;
@@ -50,7 +51,7 @@ template <class D>
 std::optional<std::string> explain_plan(std::ostream& out, const typename D::instance& in, const ground_problem& g,
                                         const plan& p) {
     simulator sim(g);
-    std::optional<std::string> broken, failed;  // the plan's first structural fault, its first failing check
+    std::optional<std::string> broken, failed; // the plan's first structural fault, its first failing check
     auto finish = [&](std::optional<std::string> why) {
         broken = std::move(why);
         auto verdict = broken ? broken : failed;

@@ -22,8 +22,10 @@ inline std::vector<std::vector<std::int32_t>> valid_steps(const ground_problem& 
         bool only_state = true, sat = false;
         for (literal l : c) {
             if (g.is_action(l)) {
-                if (l.negated && self == -1) self = l.index - g.num_atoms;
-                else only_state = false;
+                if (l.negated && self == -1)
+                    self = l.index - g.num_atoms;
+                else
+                    only_state = false;
             } else if (s[l.index] != l.negated) {
                 sat = true;
             }
@@ -61,8 +63,8 @@ inline std::vector<std::vector<std::int32_t>> valid_steps(const ground_problem& 
 
 /// Number of plans of makespan n whose states all pass `keep` (and the
 /// invariants) and whose last state satisfies the goal.
-inline std::uint64_t count_plans(const ground_problem& g, int n,
-                                 const std::function<bool(const state&)>& keep = [](const state&) { return true; }) {
+inline std::uint64_t count_plans(
+    const ground_problem& g, int n, const std::function<bool(const state&)>& keep = [](const state&) { return true; }) {
     simulator sim(g);
     std::map<state, std::uint64_t> layer;
     if (!sim.refuse_state(g.initial) && keep(g.initial)) layer[g.initial] = 1;

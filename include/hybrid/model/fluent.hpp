@@ -18,8 +18,10 @@ template <class Args, class Values> struct functional_fluent {
     using value_set = Values;
 };
 
-template <class F>
-concept fluent = requires { typename F::params; typename F::value_set; };
+template <class F> concept fluent = requires {
+    typename F::params;
+    typename F::value_set;
+};
 
 template <class F> inline constexpr bool is_functional_v = !std::is_void_v<typename F::value_set>;
 

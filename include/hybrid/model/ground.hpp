@@ -47,7 +47,7 @@ struct action_group {
 /// taken as 0 and it is left out of nogoods (a lifted leg's cell, for balance).
 struct check_input {
     std::int32_t first = 0;
-    std::int32_t size = 0;  ///< 0 for a boolean atom
+    std::int32_t size = 0; ///< 0 for a boolean atom
     std::int32_t relevant_if = -1;
     std::int32_t domain() const { return size == 0 ? 2 : size; }
 };
@@ -77,23 +77,24 @@ struct ground_problem {
     // state
     std::int32_t num_atoms = 0;
     std::vector<std::string> atom_names;
-    std::vector<value_group> groups;              ///< exactly-one per state
-    std::vector<bool> initial;                    ///< S0, one value per atom
+    std::vector<value_group> groups; ///< exactly-one per state
+    std::vector<bool> initial;       ///< S0, one value per atom
     // actions
     std::int32_t num_actions = 0;
-    std::vector<std::string> action_names;        ///< canonical: name(arg,...)
-    std::vector<bool> enabled;                    ///< static applicability
-    std::vector<std::vector<literal>> step_clauses;  ///< over state(t) and actions(t)
+    std::vector<std::string> action_names;          ///< canonical: name(arg,...)
+    std::vector<bool> enabled;                      ///< static applicability
+    std::vector<std::vector<literal>> step_clauses; ///< over state(t) and actions(t)
     std::vector<effect> effects;
     std::vector<action_group> action_groups;
-    std::vector<std::pair<std::int32_t, std::int32_t>> exclusive_groups;  ///< no member of one with a member of the other
+    std::vector<std::pair<std::int32_t, std::int32_t>>
+        exclusive_groups; ///< no member of one with a member of the other
     // every state
-    std::vector<std::vector<literal>> invariants;     ///< clauses over one state
-    std::vector<std::vector<literal>> state_at_most_one;  ///< at most one true, per state
+    std::vector<std::vector<literal>> invariants;        ///< clauses over one state
+    std::vector<std::vector<literal>> state_at_most_one; ///< at most one true, per state
     // final state
-    std::vector<std::vector<literal>> goal;           ///< clauses over S_n
+    std::vector<std::vector<literal>> goal; ///< clauses over S_n
     // checks
-    std::vector<std::string> check_names;             ///< per kind
+    std::vector<std::string> check_names; ///< per kind
     std::vector<ground_check> checks;
 
     literal state(std::int32_t atom, bool value = true) const { return {atom, !value}; }

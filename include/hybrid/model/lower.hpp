@@ -23,8 +23,7 @@ template <class T> std::string type_name_or(std::string_view fallback) {
         return std::string(fallback);
 }
 
-template <class I, class... Sets>
-std::string labels(const I& in, const std::vector<int>& args, list<Sets...>*) {
+template <class I, class... Sets> std::string labels(const I& in, const std::vector<int>& args, list<Sets...>*) {
     std::string s;
     std::size_t k = 0;
     ((s += (k ? "," : "") + object_label<Sets>(in, args[k]), ++k), ...);
@@ -49,32 +48,38 @@ template <class D, class C> constexpr bool reads_whole = requires(reads_context<
 template <class D, class C> constexpr bool reads_object = requires(reads_context<D>& r) { C::reads(r, 0); };
 template <class C> constexpr bool per_object = !std::is_same_v<check_split_t<C>, whole_state>;
 
-template <class D, class C> constexpr bool check_reads_ok =
-    per_object<C> ? reads_object<D, C> : (reads_whole<D, C> || reads_object<D, C>);
+template <class D, class C>
+constexpr bool check_reads_ok = per_object<C> ? reads_object<D, C> : (reads_whole<D, C> || reads_object<D, C>);
 
 template <class D, class C> constexpr bool check_reads() {
-    static_assert(reads_whole<D, C> || reads_object<D, C>,
-                  "hybrid: every check must say what it reads: static void reads(auto& r) { r.template read<F>(...); }");
+    static_assert(
+        reads_whole<D, C> || reads_object<D, C>,
+        "hybrid: every check must say what it reads: static void reads(auto& r) { r.template read<F>(...); }");
     static_assert(!per_object<C> || reads_object<D, C> || !reads_whole<D, C>,
-                  "hybrid: a per-object check (using per = ...) reads its object's fluents: static void reads(auto& r, int object)");
+                  "hybrid: a per-object check (using per = ...) reads its object's fluents: static void reads(auto& r, "
+                  "int object)");
     return true;
 }
 
 template <class D, class L> struct rules;
 template <class D, class... C> struct rules<D, list<C...>> {
-    static constexpr bool ok = requires(initial_context<D>& s) { D::initial(s); } &&
-                               requires(goal_context<D>& g) { D::goal(g); } && (check_reads_ok<D, C> && ...);
+    static constexpr bool ok = requires(initial_context<D> & s) { D::initial(s); }
+    &&requires(goal_context<D>& g) { D::goal(g); }
+    &&(check_reads_ok<D, C>&&...);
     static constexpr bool check() {
-        static_assert(requires(initial_context<D>& s) { D::initial(s); },
-                      "hybrid: a domain must state its initial state: static void initial(auto& s) { s.set(...); }");
-        static_assert(requires(goal_context<D>& g) { D::goal(g); },
-                      "hybrid: a domain must state its goal: static void goal(auto& g) { g.require(...); }");
+        static_assert(
+            requires(initial_context<D> & s) { D::initial(s); },
+            "hybrid: a domain must state its initial state: static void initial(auto& s) { s.set(...); }");
+        static_assert(
+            requires(goal_context<D> & g) { D::goal(g); },
+            "hybrid: a domain must state its goal: static void goal(auto& g) { g.require(...); }");
         return (check_reads<D, C>() && ...);
     }
 };
 
 /// Whether D's lists are well formed (check_domain's rules), so that its rules can be checked.
-template <class D> constexpr bool lists_ok = [] {
+template <class D>
+constexpr bool lists_ok = [] {
     if constexpr (requires {
                       typename D::instance;
                       requires hybrid::detail::is_list<typename D::fluents>::value;
@@ -125,8 +130,7 @@ template <class D> ground_problem detail::lower_checked(const typename D::instan
             if constexpr (is_functional_v<F>) {
                 g.groups.push_back({s.offset + r * s.values, s.values});
                 for (int v = 0; v < s.values; ++v)
-                    g.atom_names[s.offset + r * s.values + v] =
-                        base + "=" + object_label<typename F::value_set>(in, v);
+                    g.atom_names[s.offset + r * s.values + v] = base + "=" + object_label<typename F::value_set>(in, v);
             } else {
                 g.atom_names[s.offset + r] = base;
             }
@@ -141,8 +145,8 @@ template <class D> ground_problem detail::lower_checked(const typename D::instan
         for (std::int32_t r = 0; r < s.rows(); ++r) {
             auto a = detail::unflatten(r, s.sizes);
             std::int32_t id = s.offset + r;
-            g.action_names[id] = std::string(A::name) + "(" +
-                                 detail::labels(in, a, static_cast<typename A::params*>(nullptr)) + ")";
+            g.action_names[id] =
+                std::string(A::name) + "(" + detail::labels(in, a, static_cast<typename A::params*>(nullptr)) + ")";
             if constexpr (requires { &A::applicable; })
                 g.enabled[id] = detail::apply_args([&](auto... x) { return A::applicable(in, x...); }, a,
                                                    std::make_index_sequence<arity>{});
@@ -159,12 +163,12 @@ template <class D> ground_problem detail::lower_checked(const typename D::instan
     });
 
     std::map<std::vector<std::int32_t>, std::int32_t> group_ids;
-    if constexpr (requires(step_context<D>& s) { D::step_rules(s); }) {
+    if constexpr (requires(step_context<D> & s) { D::step_rules(s); }) {
         step_context<D> s(lay, g);
         s.group_ids_ = &group_ids;
         D::step_rules(s);
     }
-    if constexpr (requires(invariant_context<D>& s) { D::invariants(s); }) {
+    if constexpr (requires(invariant_context<D> & s) { D::invariants(s); }) {
         invariant_context<D> s(lay, g);
         D::invariants(s);
     }
@@ -176,7 +180,8 @@ template <class D> ground_problem detail::lower_checked(const typename D::instan
             for (int v = 0; v < grp.size; ++v) n += g.initial[grp.first + v];
             if (n != 1) {
                 std::string atom = g.atom_names[grp.first];
-                throw usage_error("initial state: " + atom.substr(0, atom.find('=')) + (n ? " has two values" : " has no value"));
+                throw usage_error("initial state: " + atom.substr(0, atom.find('=')) +
+                                  (n ? " has two values" : " has no value"));
             }
         }
     }

@@ -13,9 +13,12 @@ template <int N> struct fixed_objects {
     static constexpr int fixed_size = N;
 };
 
-template <class Set, class Instance>
-concept object_set = requires { { Set::fixed_size } -> std::convertible_to<int>; } ||
-                     requires(const Instance& in) { { Set::count(in) } -> std::convertible_to<int>; };
+template <class Set, class Instance> concept object_set = requires {
+    { Set::fixed_size } -> std::convertible_to<int>;
+}
+|| requires(const Instance& in) {
+    { Set::count(in) } -> std::convertible_to<int>;
+};
 
 template <class Set, class Instance> int object_count(const Instance& in) {
     static_assert(object_set<Set, Instance>,
@@ -27,7 +30,9 @@ template <class Set, class Instance> int object_count(const Instance& in) {
 }
 
 template <class Set, class Instance> std::string object_label(const Instance& in, int i) {
-    if constexpr (requires { { Set::label(in, i) } -> std::convertible_to<std::string>; })
+    if constexpr (requires {
+                      { Set::label(in, i) } -> std::convertible_to<std::string>;
+                  })
         return Set::label(in, i);
     else
         return std::to_string(i);

@@ -87,7 +87,8 @@ inline plan parse_plan(const model::ground_problem& g, std::string_view text, in
             pos = end + 1;
         }
     if (makespan >= 0 && static_cast<int>(p.steps.size()) != makespan)
-        throw input_error("plan: " + std::to_string(p.steps.size()) + " steps, the makespan is " + std::to_string(makespan));
+        throw input_error("plan: " + std::to_string(p.steps.size()) + " steps, the makespan is " +
+                          std::to_string(makespan));
     return p;
 }
 

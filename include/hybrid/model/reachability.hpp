@@ -29,8 +29,8 @@ namespace hybrid::model {
 inline constexpr int unreachable = INT_MAX;
 
 struct reachability {
-    std::vector<int> earliest;  ///< per fact of state_variables
-    std::vector<int> to_goal;   ///< per fact of state_variables
+    std::vector<int> earliest; ///< per fact of state_variables
+    std::vector<int> to_goal;  ///< per fact of state_variables
 
     /// Whether fact f can hold in S_t of a plan of makespan n.
     bool may_hold(std::int32_t f, int t, int n) const {
@@ -78,7 +78,8 @@ inline reachability analyse_reachability(const ground_problem& g) {
         return false;
     };
     std::vector<std::vector<std::int32_t>> effects_of(g.num_actions);
-    for (std::size_t e = 0; e < g.effects.size(); ++e) effects_of[g.effects[e].action].push_back(static_cast<std::int32_t>(e));
+    for (std::size_t e = 0; e < g.effects.size(); ++e)
+        effects_of[g.effects[e].action].push_back(static_cast<std::int32_t>(e));
     for (int level = 0;; ++level) {
         std::vector<std::int32_t> fresh;
         for (std::int32_t a = 0; a < g.num_actions; ++a) {
@@ -95,7 +96,7 @@ inline reachability analyse_reachability(const ground_problem& g) {
                 bool fires = true;
                 for (literal l : eff.conditions) fires = fires && possible(vars.test(l), level);
                 auto t = vars.test(eff.target);
-                if (!fires || !t.eq) continue;  // a group atom made false is refused by the encoder
+                if (!fires || !t.eq) continue; // a group atom made false is refused by the encoder
                 std::int32_t f = vars.fact(t.var, t.value);
                 if (r.earliest[f] == unreachable) fresh.push_back(f);
             }
@@ -137,7 +138,7 @@ inline reachability analyse_reachability(const ground_problem& g) {
         allowed.assign(vars.domain(x), 1);
         auto restrict_by = [&](const std::vector<var_test>& clause) {
             for (const auto& c : clause)
-                if (c.var != x) return;  // a literal on another variable may hold: relaxed
+                if (c.var != x) return; // a literal on another variable may hold: relaxed
             for (std::int32_t u = 0; u < vars.domain(x); ++u) {
                 bool sat = false;
                 for (const auto& c : clause) sat = sat || ((u == c.value) == c.eq);

@@ -43,7 +43,8 @@ public:
         std::vector<int> members(g_->action_groups.size(), 0);
         for (std::size_t k = 0; k < g_->action_groups.size(); ++k) {
             for (auto a : g_->action_groups[k].actions) members[k] += on[a];
-            if (g_->action_groups[k].at_most_one && members[k] > 1) return std::string("two actions of one at-most-one group");
+            if (g_->action_groups[k].at_most_one && members[k] > 1)
+                return std::string("two actions of one at-most-one group");
             if (g_->action_groups[k].at_least_one && members[k] == 0)
                 return std::string(acts.empty() ? "the step has no action, and the step rules ask for at least one"
                                                 : "no action of a required group");
@@ -81,8 +82,10 @@ public:
                 for (int v = 0; v < grp.size; ++v) next[grp.first + v] = (v == chosen);
         }
         for (std::int32_t a = 0; a < g_->num_atoms; ++a)
-            if (set[a] == 0) next[a] = false;
-            else if (set[a] == 1) next[a] = true;
+            if (set[a] == 0)
+                next[a] = false;
+            else if (set[a] == 1)
+                next[a] = true;
         return next;
     }
 

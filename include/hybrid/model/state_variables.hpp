@@ -51,7 +51,9 @@ public:
     bool is_boolean(std::int32_t x) const { return boolean_[x] != 0; }
     std::int32_t var_of(std::int32_t atom) const { return atom_var_[atom]; }
     /// The atom that "x == v" means (a boolean variable: its atom, for either value).
-    std::int32_t atom_of(std::int32_t x, std::int32_t v) const { return boolean_[x] ? first_atom_[x] : first_atom_[x] + v; }
+    std::int32_t atom_of(std::int32_t x, std::int32_t v) const {
+        return boolean_[x] ? first_atom_[x] : first_atom_[x] + v;
+    }
 
     /// A fact is one value of one variable; facts are numbered densely.
     std::int32_t fact(std::int32_t x, std::int32_t v) const { return first_fact_[x] + v; }
@@ -82,8 +84,10 @@ public:
     std::vector<bool> atoms(const std::vector<std::int32_t>& values, std::int32_t num_atoms) const {
         std::vector<bool> out(num_atoms, false);
         for (std::int32_t x = 0; x < size(); ++x)
-            if (boolean_[x]) out[first_atom_[x]] = values[x] == 1;
-            else out[first_atom_[x] + values[x]] = true;
+            if (boolean_[x])
+                out[first_atom_[x]] = values[x] == 1;
+            else
+                out[first_atom_[x] + values[x]] = true;
         return out;
     }
 

@@ -5,7 +5,6 @@
 // argument after the domain (search::sat when none is given).
 namespace hybrid::search {
 
-template <class S>
-concept search_template = requires { requires S::is_search_template; };
+template <class S> concept search_template = requires { requires S::is_search_template; };
 
 } // namespace hybrid::search

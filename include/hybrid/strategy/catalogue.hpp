@@ -20,8 +20,12 @@ using catalogue = list<Unchecked<C>, Pre<C>, Interleaved<C>, Interleaved<C, look
 inline constexpr std::size_t catalogue_size = size_v<catalogue<void>>;
 
 namespace detail {
-template <class... P> constexpr auto names_of(list<P...>*) { return std::array<std::string_view, sizeof...(P)>{P::name...}; }
-template <class... P> constexpr auto choices_of(list<P...>*) { return std::array<strategy_choice, sizeof...(P)>{P::choice...}; }
+template <class... P> constexpr auto names_of(list<P...>*) {
+    return std::array<std::string_view, sizeof...(P)>{P::name...};
+}
+template <class... P> constexpr auto choices_of(list<P...>*) {
+    return std::array<strategy_choice, sizeof...(P)>{P::choice...};
+}
 } // namespace detail
 
 /// Catalogue index i: its name in strategy specs, and its choice.

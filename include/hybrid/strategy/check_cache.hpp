@@ -110,8 +110,8 @@ public:
         std::string s = "object " + std::to_string(gc.object) + ", input (";
         for (std::size_t i = 0; i < values.size(); ++i) {
             const auto& x = gc.inputs[i];
-            s += (i ? ", " : "") +
-                 (x.size == 0 ? g_->atom_names[x.first] + "=" + std::to_string(values[i]) : g_->atom_names[x.first + values[i]]);
+            s += (i ? ", " : "") + (x.size == 0 ? g_->atom_names[x.first] + "=" + std::to_string(values[i])
+                                                : g_->atom_names[x.first + values[i]]);
         }
         return s + ")";
     }
@@ -122,7 +122,8 @@ private:
         try {
             return model::evaluate_check<D>(*in_, gc.kind, gc.object, values);
         } catch (const std::exception& e) {
-            throw check_error("check '" + g_->check_names[gc.kind] + "' threw on " + describe(c, values) + ": " + e.what());
+            throw check_error("check '" + g_->check_names[gc.kind] + "' threw on " + describe(c, values) + ": " +
+                              e.what());
         } catch (...) {
             throw check_error("check '" + g_->check_names[gc.kind] + "' threw on " + describe(c, values));
         }
@@ -131,7 +132,7 @@ private:
     const instance* in_;
     const model::ground_problem* g_;
     statistics* stats_;
-    std::vector<std::int32_t> slot_;  // per ground check: its table
+    std::vector<std::int32_t> slot_; // per ground check: its table
     std::vector<std::unordered_map<std::uint64_t, bool>> tables_;
     std::vector<std::uint64_t> space_;
     std::vector<int> canonical_;

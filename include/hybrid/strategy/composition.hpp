@@ -12,15 +12,16 @@
 namespace hybrid::strategy {
 
 /// A policy: names its check and its label; hooks are optional (policies.hpp).
-template <class P>
-concept policy = requires {
+template <class P> concept policy = requires {
     typename P::check;
     { P::name } -> std::convertible_to<std::string_view>;
 };
 
 template <class P, class Ctx> concept prepares = requires(P& p, Ctx& c) { p.prepare(c); };
 template <class P, class Ctx> concept interleaves = requires(P& p, Ctx& c) { p.interleave(c); };
-template <class P, class Ctx> concept vets = requires(P& p, Ctx& c) { { p.on_candidate(c) } -> std::same_as<verdict>; };
+template <class P, class Ctx> concept vets = requires(P& p, Ctx& c) {
+    { p.on_candidate(c) } -> std::same_as<verdict>;
+};
 
 /// The run-time description of a policy: its choice if it is a built-in one.
 /// The one rule on Replan: its policies in one planner agree on how the search
@@ -37,7 +38,9 @@ constexpr bool replan_modes_agree(const strategy_choice* first, const strategy_c
 }
 
 template <class P> constexpr strategy_choice choice_of() {
-    if constexpr (requires { { P::choice } -> std::convertible_to<strategy_choice>; })
+    if constexpr (requires {
+                      { P::choice } -> std::convertible_to<strategy_choice>;
+                  })
         return P::choice;
     else
         return {};
@@ -56,7 +59,7 @@ template <class D, class... P> struct composition {
         if constexpr (policy<Q>)
             return contains_v<typename Q::check, checks>;
         else
-            return true;  // reported above
+            return true; // reported above
     }
     static_assert((names_a_check<P>() && ...),
                   "hybrid::planner: a policy names a check that the domain does not have (see Domain::checks)");

@@ -24,7 +24,7 @@
 namespace hybrid::strategy {
 
 template <class D, class... P> class engine {
-    using comp = composition<D, P...>;  // its rules are checked by the planner
+    using comp = composition<D, P...>; // its rules are checked by the planner
     using policies = std::tuple<P...>;
 
 public:
@@ -95,7 +95,7 @@ private:
         return h;
     }
 
-    [[no_unique_address]] policies policies_;  // before core_, which holds their address
+    [[no_unique_address]] policies policies_; // before core_, which holds their address
     core_type core_;
 };
 

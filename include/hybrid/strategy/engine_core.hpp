@@ -38,10 +38,10 @@ namespace hybrid::strategy {
 /// function pointers (each given the policies and the core's services).
 struct composition_hooks {
     void* policies = nullptr;
-    void (*prepare)(void* policies, engine_services&) = nullptr;     ///< null: no policy prepares
-    void (*interleave)(void* policies, engine_services&) = nullptr;  ///< set iff the core interleaves
-    verdict (*judge)(void* policies, engine_services&) = nullptr;    ///< set iff the core vets candidates
-    const std::string_view* names = nullptr;  ///< each check's policy label, in Domain::checks order
+    void (*prepare)(void* policies, engine_services&) = nullptr;    ///< null: no policy prepares
+    void (*interleave)(void* policies, engine_services&) = nullptr; ///< set iff the core interleaves
+    verdict (*judge)(void* policies, engine_services&) = nullptr;   ///< set iff the core vets candidates
+    const std::string_view* names = nullptr; ///< each check's policy label, in Domain::checks order
 };
 
 /// The engine of every composition with these needs.
@@ -318,7 +318,7 @@ private:
                 return next_step::done;
             }
             if (opt_.keep_plans) plans_->push_back(p);
-            if constexpr (Vets) found_.push_back(p);  // a restart must keep it blocked
+            if constexpr (Vets) found_.push_back(p); // a restart must keep it blocked
             return exclude(std::move(p));
         }
         ++stats_.infeasible_all;
@@ -329,10 +329,12 @@ private:
         if (throw_later_) return next_step::done;
         switch (v) {
         case verdict::discard:
-            discarded_.push_back(p);  // stays excluded across restarts
+            discarded_.push_back(p); // stays excluded across restarts
             return exclude(std::move(p));
-        case verdict::forbid: return apply_new_nogoods();
-        default: return next_step::rebuild;
+        case verdict::forbid:
+            return apply_new_nogoods();
+        default:
+            return next_step::rebuild;
         }
     }
 
@@ -361,7 +363,7 @@ private:
         build(first_n);
         for (int n = first_n; n <= last_n; ++n) {
             if (n > first_n) {
-                found_.clear();  // plans of another makespan: their blocks would be wrong here
+                found_.clear(); // plans of another makespan: their blocks would be wrong here
                 discarded_.clear();
                 grow(n);
             }
@@ -376,7 +378,7 @@ private:
                     build(n);
                 }
             }
-            if (stats_.plans > 0) return;  // the smallest makespan (incremental) is done
+            if (stats_.plans > 0) return; // the smallest makespan (incremental) is done
         }
     }
 
@@ -398,7 +400,8 @@ private:
         }
         if constexpr (Interleaves)
             if (propagator_)
-                for (std::size_t k = 0; k < stats_.checks.size(); ++k) stats_.checks[k].nogoods += propagator_->nogoods(k);
+                for (std::size_t k = 0; k < stats_.checks.size(); ++k)
+                    stats_.checks[k].nogoods += propagator_->nogoods(k);
         out.stats = std::move(stats_);
     }
 
@@ -409,23 +412,23 @@ private:
     clock::time_point start_;
     statistics stats_;
     check_cache<D> cache_;
-    std::vector<std::vector<std::int32_t>> checks_of_kind_;  // ground checks of each check kind
+    std::vector<std::vector<std::int32_t>> checks_of_kind_; // ground checks of each check kind
     bool prepared_ = false, incremental_ = false, goal_added_ = false, throw_later_ = false;
-    std::vector<std::vector<model::literal>> state_clauses_;  // what prepare() forbids, over one state
-    std::vector<char> interleaved_, lookahead_;               // per check kind, from interleave()
+    std::vector<std::vector<model::literal>> state_clauses_; // what prepare() forbids, over one state
+    std::vector<char> interleaved_, lookahead_;              // per check kind, from interleave()
     std::unique_ptr<propagator_type> propagator_;
     std::unique_ptr<solver_type> solver_;
     std::unique_ptr<encode::encoder> encoder_;
     int states_ = 0, horizon_ = 0;
     sat::lit activation_ = sat::no_lit;
     std::vector<plan>* plans_ = nullptr;
-    std::vector<plan> found_, discarded_;  // blocks a restart must keep: feasible plans, discarded candidates
+    std::vector<plan> found_, discarded_; // blocks a restart must keep: feasible plans, discarded candidates
     plan pending_;
     next_step next_ = next_step::done;
     nogood_store nogoods_;
     std::uint64_t refuted_since_restart_ = 0;
     std::vector<int> values_;
-    std::vector<refutation> why_;  // the failures of the current candidate (for on_refuted)
+    std::vector<refutation> why_; // the failures of the current candidate (for on_refuted)
     double next_progress_ = 0;
 };
 

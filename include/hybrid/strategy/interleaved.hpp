@@ -78,7 +78,7 @@ public:
         while (!queue_.empty()) {
             std::int32_t id = queue_.back();
             queue_.pop_back();
-            if (examine(s, id)) return;  // a conflict: let the search resolve it first
+            if (examine(s, id)) return; // a conflict: let the search resolve it first
         }
     }
 
@@ -105,17 +105,17 @@ private:
         int guards_true = 0, guards_false = 0;
     };
     struct watcher {
-        std::int32_t slot, input, value;  // input -1: a guard
+        std::int32_t slot, input, value; // input -1: a guard
     };
     struct trail_entry {
-        std::int32_t slot, input;  // input, or guard_held / guard_failed
+        std::int32_t slot, input; // input, or guard_held / guard_failed
         int level;
     };
     static constexpr std::int32_t guard_held = -1, guard_failed = -2;
 
     template <class Solver> void watch(Solver& s, sat::var v, watcher w) {
         if (static_cast<std::size_t>(v) >= watchers_.size()) watchers_.resize(v + 1);
-        s.observe(v);  // before the watcher exists: its notification of a set value is ours to apply
+        s.observe(v); // before the watcher exists: its notification of a set value is ours to apply
         watchers_[v].push_back(w);
         // Already assigned (at level 0, by the clauses added so far): apply it now.
         if (s.value(v) != sat::lbool::undef)
@@ -124,14 +124,14 @@ private:
 
     void apply(const watcher& w, sat::lit l, int level) {
         slot& sl = slots_[w.slot];
-        if (w.input < 0) {  // a guard: w.value is the value for which it holds
+        if (w.input < 0) { // a guard: w.value is the value for which it holds
             const bool holds = (l.negated() ? 0 : 1) == w.value;
             ++(holds ? sl.guards_true : sl.guards_false);
             trail_.push_back({w.slot, holds ? guard_held : guard_failed, level});
-        } else if (w.value < 0) {  // boolean input
+        } else if (w.value < 0) { // boolean input
             values_[sl.first_value + w.input] = l.negated() ? 0 : 1;
             trail_.push_back({w.slot, w.input, level});
-        } else if (!l.negated()) {  // functional input: its value atom became true
+        } else if (!l.negated()) { // functional input: its value atom became true
             values_[sl.first_value + w.input] = w.value;
             trail_.push_back({w.slot, w.input, level});
         } else {
@@ -172,11 +172,13 @@ private:
         const int unknown = missing(sl);
         if (unknown > 1 || (unknown == 1 && !lookahead_[gc.kind])) return false;
         vals_.assign(values_.begin() + sl.first_value, values_.begin() + sl.first_value + m);
-        int last = -1;  // the one unknown input (look-ahead)
+        int last = -1; // the one unknown input (look-ahead)
         for (int i = 0; i < m; ++i)
             if (vals_[i] < 0) {
-                if (gc.relevant(i, vals_)) last = i;
-                else vals_[i] = 0;  // irrelevant: its canonical value
+                if (gc.relevant(i, vals_))
+                    last = i;
+                else
+                    vals_[i] = 0; // irrelevant: its canonical value
             }
         auto nogood_prefix = [&] {
             clause_.clear();
@@ -196,7 +198,7 @@ private:
             if (s.value(option) == sat::lbool::false_) continue;
             vals_[last] = v;
             bool ok = cache_->feasible(sl.check, vals_);
-            if (!ok) nogood_prefix();  // with the tried value: it decides which inputs matter
+            if (!ok) nogood_prefix(); // with the tried value: it decides which inputs matter
             vals_[last] = -1;
             if (ok) continue;
             clause_.push_back(~option);
@@ -219,7 +221,7 @@ private:
     std::vector<sat::lit> clause_;
     std::vector<int> vals_;
     std::vector<std::uint64_t> nogoods_ = std::vector<std::uint64_t>(interleaved_.size(), 0);
-    bool (*on_total_)(void*) = nullptr;  // a plain call, no std::function on every model
+    bool (*on_total_)(void*) = nullptr; // a plain call, no std::function on every model
     void* on_total_self_ = nullptr;
 };
 

@@ -8,7 +8,7 @@
 namespace hybrid::strategy {
 
 struct model_hook {
-    bool (*on_model)(void*) = nullptr;  // true: accept the model; false: a clause was added, go on
+    bool (*on_model)(void*) = nullptr; // true: accept the model; false: a clause was added, go on
     void* self = nullptr;
     template <class Solver> bool check_model(Solver&) { return on_model(self); }
 };

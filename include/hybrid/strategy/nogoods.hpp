@@ -12,8 +12,8 @@
 namespace hybrid::strategy {
 
 struct nogood {
-    std::int32_t check;  ///< the ground check
-    std::vector<int> values;  ///< canonical input values
+    std::int32_t check;      ///< the ground check
+    std::vector<int> values; ///< canonical input values
     auto operator<=>(const nogood&) const = default;
 };
 

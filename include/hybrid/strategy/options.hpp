@@ -13,8 +13,8 @@
 namespace hybrid {
 
 enum class mode : std::uint8_t {
-    first,  ///< stop at the first feasible plan
-    all,    ///< every feasible plan at the makespan, up to max_plans
+    first, ///< stop at the first feasible plan
+    all,   ///< every feasible plan at the makespan, up to max_plans
 };
 
 /// Why a candidate was refuted: ground check `check` fails on `values` in state `state`.
@@ -26,25 +26,25 @@ struct refutation {
 
 /// What a long run has done so far (solve_options::on_progress).
 struct progress {
-    std::uint64_t plans = 0;       ///< feasible plans found
-    std::uint64_t candidates = 0;  ///< total assignments judged (plans and refuted candidates)
-    std::uint64_t conflicts = 0;   ///< conflicts of the SAT search
-    double elapsed = 0;            ///< seconds since the run started
+    std::uint64_t plans = 0;      ///< feasible plans found
+    std::uint64_t candidates = 0; ///< total assignments judged (plans and refuted candidates)
+    std::uint64_t conflicts = 0;  ///< conflicts of the SAT search
+    double elapsed = 0;           ///< seconds since the run started
 };
 
 struct solve_options {
     hybrid::mode mode = mode::first;
-    std::uint64_t max_plans = 10000;          ///< the cap of ALL (the paper's 10 000)
-    double timeout = 0;                       ///< wall seconds for the whole run, 0 = none
-    int makespan = -1;                        ///< -1: the instance's horizon
-    int incremental_max = -1;                 ///< >= 0: search the smallest makespan in 0..incremental_max
-    int batch = 8;                            ///< Replan batch mode: candidates refuted per restart
-    std::uint64_t pre_limit = std::uint64_t{1} << 24;  ///< the largest input space Pre accepts
-    bool keep_plans = true;                   ///< keep the plans in the result (not only their count)
-    const std::atomic<bool>* interrupt = nullptr;       ///< set it to stop the run (partial statistics)
+    std::uint64_t max_plans = 10000;                  ///< the cap of ALL (the paper's 10 000)
+    double timeout = 0;                               ///< wall seconds for the whole run, 0 = none
+    int makespan = -1;                                ///< -1: the instance's horizon
+    int incremental_max = -1;                         ///< >= 0: search the smallest makespan in 0..incremental_max
+    int batch = 8;                                    ///< Replan batch mode: candidates refuted per restart
+    std::uint64_t pre_limit = std::uint64_t{1} << 24; ///< the largest input space Pre accepts
+    bool keep_plans = true;                           ///< keep the plans in the result (not only their count)
+    const std::atomic<bool>* interrupt = nullptr;     ///< set it to stop the run (partial statistics)
     /// The SAT search's knobs (seed, restarts, phase); its limits are set from the fields above.
     sat::config sat = {};
-    std::function<void(const plan&)> on_plan = {};         ///< called on each feasible plan
+    std::function<void(const plan&)> on_plan = {}; ///< called on each feasible plan
     /// Called on each infeasible candidate with the failures found (Filter stops at the first).
     std::function<void(const plan&, const std::vector<refutation>&)> on_refuted = {};
     /// Called now and then during the run (at most every progress_interval seconds).

@@ -35,9 +35,9 @@ enum class lookahead : std::uint8_t { off, on };
 
 /// How Replan goes on after a refuted candidate.
 enum class replan_mode : std::uint8_t {
-    restart,      ///< a fresh solver with the new constraints, as in the paper
-    incremental,  ///< keep the solver and what it learnt, add the constraints
-    batch,        ///< collect the nogoods of up to k candidates, then restart (the paper's REPL/FILT hybrid)
+    restart,     ///< a fresh solver with the new constraints, as in the paper
+    incremental, ///< keep the solver and what it learnt, add the constraints
+    batch,       ///< collect the nogoods of up to k candidates, then restart (the paper's REPL/FILT hybrid)
 };
 
 /// One check's strategy, as a run-time value (what tools parse and print).
@@ -51,10 +51,10 @@ struct strategy_choice {
 /// What a policy makes of a candidate. The engine acts on the strongest verdict
 /// of the composition (the order below).
 enum class verdict : std::uint8_t {
-    accept,   ///< nothing against it
-    discard,  ///< infeasible: exclude this candidate and go on in the same search
-    forbid,   ///< infeasible: what the hook forbade is added to the running search now; go on
-    restart,  ///< infeasible: search again from a fresh solver with everything forbidden so far
+    accept,  ///< nothing against it
+    discard, ///< infeasible: exclude this candidate and go on in the same search
+    forbid,  ///< infeasible: what the hook forbade is added to the running search now; go on
+    restart, ///< infeasible: search again from a fresh solver with everything forbidden so far
 };
 
 /// No check of this policy's check: the candidates of the problem without it.
@@ -104,9 +104,10 @@ template <class Check, replan_mode Mode = replan_mode::restart> struct Replan {
     template <class Ctx> verdict on_candidate(Ctx& ctx) {
         if (ctx.forbid_failures() == 0) return verdict::accept;
         if constexpr (Mode == replan_mode::incremental) return verdict::forbid;
-        if constexpr (Mode == replan_mode::batch)  // the k-th refutation since the last restart restarts
-            return ctx.refuted_since_restart() + 1 >= static_cast<std::uint64_t>(ctx.options().batch) ? verdict::restart
-                                                                                              : verdict::discard;
+        if constexpr (Mode == replan_mode::batch) // the k-th refutation since the last restart restarts
+            return ctx.refuted_since_restart() + 1 >= static_cast<std::uint64_t>(ctx.options().batch)
+                       ? verdict::restart
+                       : verdict::discard;
         return verdict::restart;
     }
 };

@@ -26,8 +26,8 @@ std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const
     const auto& gc = g.checks[c];
     const std::uint64_t space = cache.space(c);
     if (space > limit)
-        throw usage_error("Pre on check '" + g.check_names[gc.kind] + "': its input space has " + std::to_string(space) +
-                          " inputs, more than the limit of " + std::to_string(limit) +
+        throw usage_error("Pre on check '" + g.check_names[gc.kind] + "': its input space has " +
+                          std::to_string(space) + " inputs, more than the limit of " + std::to_string(limit) +
                           "; use int, filt or repl for this check");
     std::vector<std::uint8_t> table;
     bool batched = false;
@@ -56,7 +56,7 @@ std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const
     for (std::uint64_t k = 0; k < space; ++k) {
         check_limits();
         table[k] = cache.feasible(c, values);
-        for (std::size_t i = values.size(); i-- > 0;) {  // next tuple, last input fastest
+        for (std::size_t i = values.size(); i-- > 0;) { // next tuple, last input fastest
             if (++values[i] < gc.inputs[i].domain()) break;
             values[i] = 0;
         }
@@ -85,14 +85,14 @@ inline std::vector<std::vector<model::literal>> support_clauses(const model::gro
         }
         return out;
     }
-    std::size_t s = 0;  // the support input: largest domain, the last one on ties
+    std::size_t s = 0; // the support input: largest domain, the last one on ties
     for (std::size_t i = 0; i < m; ++i)
         if (gc.inputs[i].domain() >= gc.inputs[s].domain()) s = i;
     const int ds = gc.inputs[s].domain();
     std::vector<std::uint64_t> stride(m, 1);
     for (std::size_t i = m - 1; i-- > 0;) stride[i] = stride[i + 1] * gc.inputs[i + 1].domain();
     std::uint64_t rest_count = table.size() / ds;
-    std::vector<int> rest(m, 0);  // value tuple with rest[s] unused
+    std::vector<int> rest(m, 0); // value tuple with rest[s] unused
     std::vector<int> pass, fail;
     for (std::uint64_t r = 0; r < rest_count; ++r) {
         std::uint64_t base = 0;
@@ -118,7 +118,7 @@ inline std::vector<std::vector<model::literal>> support_clauses(const model::gro
                 }
             }
         }
-        for (std::size_t i = m; i-- > 0;) {  // next tuple of the other inputs
+        for (std::size_t i = m; i-- > 0;) { // next tuple of the other inputs
             if (i == s) continue;
             if (++rest[i] < gc.inputs[i].domain()) break;
             rest[i] = 0;

@@ -30,7 +30,8 @@ inline std::string strategy_label(const strategy_choice& c) {
 /// The choice per check (in the order of `check_names`) that `spec` assigns;
 /// checks it does not name get none. Errors name the offending part (a tool
 /// reporting them adds its flag's name).
-inline std::vector<strategy_choice> parse_strategy_spec(std::string_view spec, const std::vector<std::string>& check_names) {
+inline std::vector<strategy_choice> parse_strategy_spec(std::string_view spec,
+                                                        const std::vector<std::string>& check_names) {
     std::vector<strategy_choice> out(check_names.size());
     std::vector<bool> named(check_names.size(), false);
     if (spec.empty()) throw input_error("empty strategy assignment (e.g. all=int)");

@@ -9,10 +9,10 @@
 namespace hybrid::strategy {
 
 struct strategy_table {
-    std::vector<strategy_kind> kinds;  ///< per check kind
-    std::vector<char> lookahead;       ///< per check kind: Interleaved with look-ahead
+    std::vector<strategy_kind> kinds; ///< per check kind
+    std::vector<char> lookahead;      ///< per check kind: Interleaved with look-ahead
     replan_mode mode = replan_mode::restart;
-    std::vector<std::string> names;    ///< per check kind: the policy's label
+    std::vector<std::string> names; ///< per check kind: the policy's label
     bool has(strategy_kind k) const {
         for (auto x : kinds)
             if (x == k) return true;

@@ -15,13 +15,17 @@ struct slot {
     static int count(const instance& in) { return in.slots; }
 };
 struct box : hybrid::fixed_objects<2> {};
-struct box_at : hybrid::functional_fluent<hybrid::args<box>, slot> { static constexpr std::string_view name = "box_at"; };
-struct lifted : hybrid::boolean_fluent<hybrid::args<box>> { static constexpr std::string_view name = "lifted"; };
+struct box_at : hybrid::functional_fluent<hybrid::args<box>, slot> {
+    static constexpr std::string_view name = "box_at";
+};
+struct lifted : hybrid::boolean_fluent<hybrid::args<box>> {
+    static constexpr std::string_view name = "lifted";
+};
 
 struct lift : hybrid::action<hybrid::args<box>> {
     static constexpr std::string_view name = "lift";
     static void define(auto& a, int b) {
-        a.require(!a.template is<lifted>(1 - b));  // one box in the air at a time
+        a.require(!a.template is<lifted>(1 - b)); // one box in the air at a time
         for (int s = 0; s < slot::count(a.instance()); ++s)
             a.require_when({a.template is<box_at>(1 - b, s)}, !a.template is<box_at>(b, s));
         a.set(a.template is<lifted>(b));

@@ -9,9 +9,10 @@
 int main(int argc, char** argv) {
     using namespace hybrid;
     using warehouse::clearance, warehouse::payload;
-    return cli::bench_main<warehouse::domain>(argc, argv, "warehouse", warehouse::load_instance, boost::hana::tuple_t<
-        planner<warehouse::domain, Filter<clearance>, Filter<payload>>,
-        planner<warehouse::domain, Replan<clearance>, Replan<payload>>,
-        planner<warehouse::domain, Interleaved<clearance>, Interleaved<payload>>,
-        planner<warehouse::domain, Pre<clearance>, Interleaved<payload>>>);
+    return cli::bench_main<warehouse::domain>(
+        argc, argv, "warehouse", warehouse::load_instance,
+        boost::hana::tuple_t<planner<warehouse::domain, Filter<clearance>, Filter<payload>>,
+                             planner<warehouse::domain, Replan<clearance>, Replan<payload>>,
+                             planner<warehouse::domain, Interleaved<clearance>, Interleaved<payload>>,
+                             planner<warehouse::domain, Pre<clearance>, Interleaved<payload>>>);
 }

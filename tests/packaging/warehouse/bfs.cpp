@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
         }
         return true;
     };
-    std::cout << hybrid::model::count_plans(g, in.horizon, feasible) << ' ' << hybrid::model::count_plans(g, in.horizon) << '\n';
+    std::cout << hybrid::model::count_plans(g, in.horizon, feasible) << ' ' << hybrid::model::count_plans(g, in.horizon)
+              << '\n';
     return 0;
 }

@@ -3,4 +3,6 @@
 
 #include "load.hpp"
 
-int main(int argc, char** argv) { return hybrid::cli::plan_main<warehouse::domain>(argc, argv, warehouse::load_instance); }
+int main(int argc, char** argv) {
+    return hybrid::cli::plan_main<warehouse::domain>(argc, argv, warehouse::load_instance);
+}

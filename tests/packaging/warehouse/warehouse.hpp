@@ -17,11 +17,11 @@ namespace warehouse {
 struct instance {
     std::string name;
     int width = 3, height = 3;
-    int robot = 0;                   // cells, index = x * height + y
-    std::vector<int> parcels;        // each parcel's cell
-    std::vector<double> weights;     // each parcel's weight
+    int robot = 0;               // cells, index = x * height + y
+    std::vector<int> parcels;    // each parcel's cell
+    std::vector<double> weights; // each parcel's weight
     int dock = 0;
-    std::vector<int> shelves;        // cells the robot must keep clear of
+    std::vector<int> shelves; // cells the robot must keep clear of
     double clearance = 0.9, capacity = 1;
     int horizon = 6;
     int cell(int x, int y) const { return x * height + y; }
@@ -29,7 +29,9 @@ struct instance {
 
 struct cell {
     static int count(const instance& in) { return in.width * in.height; }
-    static std::string label(const instance& in, int c) { return std::to_string(c / in.height) + "," + std::to_string(c % in.height); }
+    static std::string label(const instance& in, int c) {
+        return std::to_string(c / in.height) + "," + std::to_string(c % in.height);
+    }
 };
 struct parcel {
     static int count(const instance& in) { return static_cast<int>(in.parcels.size()); }
@@ -45,9 +47,15 @@ inline int step(const instance& in, int c, int d) {
     return x < 0 || y < 0 || x >= in.width || y >= in.height ? -1 : in.cell(x, y);
 }
 
-struct robot_at : hybrid::functional_fluent<hybrid::args<>, cell> { static constexpr std::string_view name = "robot_at"; };
-struct parcel_at : hybrid::functional_fluent<hybrid::args<parcel>, cell> { static constexpr std::string_view name = "parcel_at"; };
-struct carried : hybrid::boolean_fluent<hybrid::args<parcel>> { static constexpr std::string_view name = "carried"; };
+struct robot_at : hybrid::functional_fluent<hybrid::args<>, cell> {
+    static constexpr std::string_view name = "robot_at";
+};
+struct parcel_at : hybrid::functional_fluent<hybrid::args<parcel>, cell> {
+    static constexpr std::string_view name = "parcel_at";
+};
+struct carried : hybrid::boolean_fluent<hybrid::args<parcel>> {
+    static constexpr std::string_view name = "carried";
+};
 
 struct move : hybrid::action<hybrid::args<direction>> {
     static constexpr std::string_view name = "move";
@@ -56,12 +64,13 @@ struct move : hybrid::action<hybrid::args<direction>> {
         for (int c = 0; c < cell::count(in); ++c) {
             const int to = step(in, c, d);
             if (to < 0) {
-                a.require(!a.template is<robot_at>(c));  // never off the grid
+                a.require(!a.template is<robot_at>(c)); // never off the grid
                 continue;
             }
             a.set_when({a.template is<robot_at>(c)}, a.template is<robot_at>(to));
-            for (int p = 0; p < parcel::count(in); ++p)  // what it carries goes with it
-                a.set_when({a.template is<parcel_at>(p, c), a.template is<carried>(p)}, a.template is<parcel_at>(p, to));
+            for (int p = 0; p < parcel::count(in); ++p) // what it carries goes with it
+                a.set_when({a.template is<parcel_at>(p, c), a.template is<carried>(p)},
+                           a.template is<parcel_at>(p, to));
         }
     }
 };
@@ -124,7 +133,7 @@ struct domain {
             g.require(!g.template is<carried>(p));
         }
     }
-    static void step_rules(auto& s) {  // one action per step
+    static void step_rules(auto& s) { // one action per step
         s.at_most_one(s.all_actions());
         s.at_least_one(s.all_actions());
     }

@@ -27,7 +27,8 @@ public:
         : layout_(&layout), gen_(&gen), limits_(limits), rank_(std::move(rank)) {}
 
     /// Searches from `init` at makespan n; prune(t, values) drops a state of
-    /// depth t at once (a bound), keep(t, values) filters the others, visit(plan, history) answers whether a candidate is accepted.
+    /// depth t at once (a bound), keep(t, values) filters the others, visit(plan, history) answers whether a candidate
+    /// is accepted.
     template <class Prune, class Keep, class Visit, class Tick>
     bool run(const std::int32_t* init, int n, Prune&& prune, Keep&& keep, Visit&& visit, Tick&& tick) {
         if (static_cast<int>(dead_.size()) != n + 1) {
@@ -57,9 +58,9 @@ public:
 
 private:
     struct frame {
-        std::vector<std::int32_t> steps;        ///< actions of all successors, flat
-        std::vector<std::uint32_t> step_begin;  ///< per successor
-        std::vector<std::int32_t> values;       ///< per successor, num_vars each
+        std::vector<std::int32_t> steps;       ///< actions of all successors, flat
+        std::vector<std::uint32_t> step_begin; ///< per successor
+        std::vector<std::int32_t> values;      ///< per successor, num_vars each
         std::vector<std::uint32_t> order;
         std::vector<int> rank;
     };
@@ -69,7 +70,8 @@ private:
         if (t == n_) {
             if (!gen_->goal_holds(history_[t].data())) return false;
             candidate = true;
-            return visit(static_cast<const plan&>(plan_), static_cast<const std::vector<std::vector<std::int32_t>>&>(history_));
+            return visit(static_cast<const plan&>(plan_),
+                         static_cast<const std::vector<std::vector<std::int32_t>>&>(history_));
         }
         if ((++expanded_ & 255) == 0) tick();
         frame& f = frames_[t];
@@ -88,8 +90,10 @@ private:
         // Closest to the goal first (the bound as a heuristic), ties in generation order.
         f.order.resize(count);
         f.rank.resize(count);
-        for (std::size_t k = 0; k < count; ++k) f.order[k] = static_cast<std::uint32_t>(k), f.rank[k] = rank_(f.values.data() + k * nv);
-        std::stable_sort(f.order.begin(), f.order.end(), [&](std::uint32_t a, std::uint32_t b) { return f.rank[a] < f.rank[b]; });
+        for (std::size_t k = 0; k < count; ++k)
+            f.order[k] = static_cast<std::uint32_t>(k), f.rank[k] = rank_(f.values.data() + k * nv);
+        std::stable_sort(f.order.begin(), f.order.end(),
+                         [&](std::uint32_t a, std::uint32_t b) { return f.rank[a] < f.rank[b]; });
         for (std::size_t o = 0; o < count; ++o) {
             const std::size_t k = frames_[t].order[o];
             const std::int32_t* next = frames_[t].values.data() + k * nv;

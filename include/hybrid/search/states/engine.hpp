@@ -108,8 +108,10 @@ private:
         const int first_n = incremental ? 0 : makespan, last_n = incremental ? opt_.incremental_max : makespan;
         for (int n = first_n; n <= last_n; ++n) {
             stats_.horizon = n;
-            if (opt_.mode == mode::first) first(n);
-            else all(n);
+            if (opt_.mode == mode::first)
+                first(n);
+            else
+                all(n);
             if (stats_.plans > 0 || done_) return;
         }
     }
@@ -159,9 +161,14 @@ private:
             bool restart = false;
             auto visit = [&](const plan& p, const history& h) {
                 switch (judge(p, h)) {
-                case verdict::feasible: record(p); return true;
-                case verdict::replan: restart = true; return true;
-                case verdict::refuted: return false;
+                case verdict::feasible:
+                    record(p);
+                    return true;
+                case verdict::replan:
+                    restart = true;
+                    return true;
+                case verdict::refuted:
+                    return false;
                 }
                 return false;
             };
@@ -179,7 +186,7 @@ private:
     }
 
     void all(int n) {
-        std::set<std::vector<std::vector<std::int32_t>>> seen;  // candidates judged before a Replan restart
+        std::set<std::vector<std::vector<std::int32_t>>> seen; // candidates judged before a Replan restart
         const bool restarts = strat_.has(strategy_kind::replan);
         while (true) {
             ++stats_.solves;
@@ -191,11 +198,12 @@ private:
                 stats_.search_mb = std::max(stats_.search_mb, static_cast<double>(graph.bytes()) / (1 << 20));
             };
             try {
-                graph.build(init_.data(), n, [&](int t, const std::int32_t* v) { return prune(t, n, v); },
-                            [&](int, const std::int32_t* v, const std::int32_t* parent) { return checks_.passes(v, parent); },
-                            [&] { check_limits(); });
+                graph.build(
+                    init_.data(), n, [&](int t, const std::int32_t* v) { return prune(t, n, v); },
+                    [&](int, const std::int32_t* v, const std::int32_t* parent) { return checks_.passes(v, parent); },
+                    [&] { check_limits(); });
             } catch (...) {
-                measure();  // partial statistics of the stopped search
+                measure(); // partial statistics of the stopped search
                 throw;
             }
             measure();
@@ -207,8 +215,10 @@ private:
                 if ((++walked & 255) == 0) check_limits();
                 if (restarts && !seen.insert(p.steps).second) return true;
                 switch (judge(p, h)) {
-                case verdict::feasible: return record(p);
-                case verdict::refuted: return true;
+                case verdict::feasible:
+                    return record(p);
+                case verdict::refuted:
+                    return true;
                 case verdict::replan:
                     if (strat_.mode == replan_mode::batch && ++refuted < opt_.batch) return true;
                     restart = true;

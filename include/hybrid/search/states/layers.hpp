@@ -51,7 +51,7 @@ public:
                     layout_->pack(next, packed.data());
                     std::uint32_t j = to.states.find(packed.data());
                     if (j == state_table::none) {
-                        if (!keep(t + 1, next, values.data())) return;  // checks are cached: asking again is cheap
+                        if (!keep(t + 1, next, values.data())) return; // checks are cached: asking again is cheap
                         j = to.states.insert(packed.data(), inserted);
                         if (limits_.max_layer_states && to.states.size() > limits_.max_layer_states)
                             throw search_stopped{"layer " + std::to_string(t + 1) + " has more than " +
@@ -77,7 +77,8 @@ public:
             l.ways.assign(l.states.size(), 0);
             for (std::uint32_t i = 0; i < l.states.size(); ++i) {
                 path_count w = 0;
-                for (std::uint32_t e = l.edge_begin[i]; e < l.edge_begin[i + 1]; ++e) w = add_saturating(w, next[l.edges[e].to]);
+                for (std::uint32_t e = l.edge_begin[i]; e < l.edge_begin[i + 1]; ++e)
+                    w = add_saturating(w, next[l.edges[e].to]);
                 l.ways[i] = w;
             }
         }
@@ -135,7 +136,9 @@ private:
 
     template <class Visit>
     bool walk_from(int t, std::uint32_t i, plan& p, std::vector<std::vector<std::int32_t>>& history, Visit& visit) {
-        if (t == n_) return visit(static_cast<const plan&>(p), static_cast<const std::vector<std::vector<std::int32_t>>&>(history));
+        if (t == n_)
+            return visit(static_cast<const plan&>(p),
+                         static_cast<const std::vector<std::vector<std::int32_t>>&>(history));
         const layer& l = layers_[t];
         const auto& next = layers_[t + 1];
         for (std::uint32_t e = l.edge_begin[i]; e < l.edge_begin[i + 1]; ++e) {

@@ -36,7 +36,8 @@ public:
         for (std::size_t x = 0; x < word_.size(); ++x) out[word_[x]] |= static_cast<word>(values[x]) << shift_[x];
     }
     void unpack(const word* in, std::int32_t* values) const {
-        for (std::size_t x = 0; x < word_.size(); ++x) values[x] = static_cast<std::int32_t>(in[word_[x]] >> shift_[x] & mask_[x]);
+        for (std::size_t x = 0; x < word_.size(); ++x)
+            values[x] = static_cast<std::int32_t>(in[word_[x]] >> shift_[x] & mask_[x]);
     }
 
 private:

@@ -28,7 +28,8 @@ public:
 
     state_checks(const typename D::instance& in, const model::ground_problem& g, const model::state_variables& vars,
                  const strategy::strategy_table& strat, strategy::check_cache<D>& cache)
-        : in_(&in), g_(&g), vars_(&vars), strat_(&strat), cache_(&cache), nogoods_(g.checks.size()), tables_(g.checks.size()), memo_(g.checks.size()) {
+        : in_(&in), g_(&g), vars_(&vars), strat_(&strat), cache_(&cache), nogoods_(g.checks.size()),
+          tables_(g.checks.size()), memo_(g.checks.size()) {
         for (const auto& c : g.checks) {
             std::vector<model::var_test> guards;
             for (auto l : c.guards) guards.push_back(vars.test(l));
@@ -40,7 +41,8 @@ public:
                 } else {
                     const auto var = vars.var_of(x.first);
                     if (vars.is_boolean(var) || vars.domain(var) != x.size || vars.atom_of(var, 0) != x.first)
-                        throw usage_error("check '" + g.check_names[c.kind] + "' reads a value range that is not one functional fluent");
+                        throw usage_error("check '" + g.check_names[c.kind] +
+                                          "' reads a value range that is not one functional fluent");
                     rd.push_back({{var, 0, true}, true});
                 }
             }
@@ -116,7 +118,7 @@ private:
     static constexpr std::uint64_t memo_limit = std::uint64_t{1} << 22;
 
     struct reader {
-        model::var_test test;  ///< a boolean input: this test; a value range: its variable
+        model::var_test test; ///< a boolean input: this test; a value range: its variable
         bool range;
     };
     strategy_kind kind(std::int32_t c) const { return strat_->kinds[g_->checks[c].kind]; }

@@ -50,14 +50,18 @@ public:
         for (const auto& lits : g.step_clauses) {
             clause c;
             for (auto l : lits) {
-                if (g.is_action(l)) (l.negated ? c.absent : c.present).push_back(l.index - g.num_atoms);
-                else c.tests.push_back(vars.test(l));
+                if (g.is_action(l))
+                    (l.negated ? c.absent : c.present).push_back(l.index - g.num_atoms);
+                else
+                    c.tests.push_back(vars.test(l));
             }
             const auto id = static_cast<std::int32_t>(clauses_.size());
             auto ne = std::find_if(c.tests.begin(), c.tests.end(), [](const var_test& t) { return !t.eq; });
             if (c.tests.empty()) {
-                if (c.unit()) never_[c.absent[0]] = 1;
-                else static_residual_.push_back(id);
+                if (c.unit())
+                    never_[c.absent[0]] = 1;
+                else
+                    static_residual_.push_back(id);
             } else if (ne != c.tests.end()) {
                 by_fact_[vars.fact(ne->var, ne->value)].push_back(id);
             } else if (c.unit()) {
@@ -80,7 +84,7 @@ public:
             exclusive_[b].push_back(a);
         }
         members_.assign(g.action_groups.size(), 0);
-        amo_key_.assign(na, -1);  // actions without an at-most-one group: -1, each its own block
+        amo_key_.assign(na, -1); // actions without an at-most-one group: -1, each its own block
         for (std::int32_t a = 0; a < na; ++a)
             for (auto k : groups_of_[a])
                 if (g.action_groups[k].at_most_one) {
@@ -95,12 +99,16 @@ public:
             for (auto l : eff.conditions) en.conditions.push_back(vars.test(l));
             auto& ae = effects_[eff.action];
             auto eq = std::find_if(en.conditions.begin(), en.conditions.end(), [](const var_test& t) { return t.eq; });
-            if (en.conditions.empty()) ae.always.push_back(en.target);
-            else if (eq != en.conditions.end()) ae.indexed.push_back({vars.fact(eq->var, eq->value), eq->var, std::move(en)});
-            else ae.other.push_back(std::move(en));
+            if (en.conditions.empty())
+                ae.always.push_back(en.target);
+            else if (eq != en.conditions.end())
+                ae.indexed.push_back({vars.fact(eq->var, eq->value), eq->var, std::move(en)});
+            else
+                ae.other.push_back(std::move(en));
         }
         for (auto& ae : effects_) {
-            std::sort(ae.indexed.begin(), ae.indexed.end(), [](const auto& x, const auto& y) { return x.fact < y.fact; });
+            std::sort(ae.indexed.begin(), ae.indexed.end(),
+                      [](const auto& x, const auto& y) { return x.fact < y.fact; });
             for (const auto& ix : ae.indexed)
                 if (ae.vars.empty() || ae.vars.back() != ix.var) ae.vars.push_back(ix.var);
             std::sort(ae.vars.begin(), ae.vars.end());
@@ -113,8 +121,10 @@ public:
             for (auto l : lits) tests.push_back(vars.test(l));
             const auto id = static_cast<std::int32_t>(invariants_.size());
             auto ne = std::find_if(tests.begin(), tests.end(), [](const var_test& t) { return !t.eq; });
-            if (ne != tests.end()) inv_by_fact_[vars.fact(ne->var, ne->value)].push_back(id);
-            else inv_general_.push_back(id);
+            if (ne != tests.end())
+                inv_by_fact_[vars.fact(ne->var, ne->value)].push_back(id);
+            else
+                inv_general_.push_back(id);
             invariants_.push_back(std::move(tests));
         }
         for (const auto& amo : g.state_at_most_one) {
@@ -169,8 +179,10 @@ public:
         auto violated = [&](std::int32_t id) {
             const clause& c = clauses_[id];
             if (any_holds(c.tests, v)) return;
-            if (c.unit()) forbidden_[c.absent[0]] = stamp_;
-            else residual_.push_back(id);
+            if (c.unit())
+                forbidden_[c.absent[0]] = stamp_;
+            else
+                residual_.push_back(id);
         };
         for (std::int32_t x = 0; x < nx_; ++x) {
             const std::int32_t fact = vars_->fact(x, v[x]);
@@ -216,7 +228,7 @@ private:
         std::vector<var_test> always;
         std::vector<indexed_effect> indexed;
         std::vector<effect_entry> other;
-        std::vector<std::int32_t> vars;  ///< the variables the index is over
+        std::vector<std::int32_t> vars; ///< the variables the index is over
     };
 
     static bool any_holds(const std::vector<var_test>& tests, const std::int32_t* v) {

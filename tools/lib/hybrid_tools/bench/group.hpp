@@ -13,7 +13,7 @@ namespace hybrid::bench {
 
 struct domain_runs {
     std::string domain;
-    std::vector<std::string> configs, instances;  ///< in sweep order
+    std::vector<std::string> configs, instances; ///< in sweep order
     std::vector<const run_record*> runs;
     /// The run of (instance, config, mode), or nullptr if it was not run.
     const run_record* find(const std::string& instance, const std::string& config, mode m) const {
@@ -31,7 +31,7 @@ inline std::vector<domain_runs> group_by_domain(const std::vector<run_record>& r
     auto add_once = [](std::vector<std::string>& v, const std::string& s) {
         if (std::find(v.begin(), v.end(), s) == v.end()) v.push_back(s);
     };
-    for (const auto& r : records) {  // domains in the order the records came
+    for (const auto& r : records) { // domains in the order the records came
         auto it = std::find_if(out.begin(), out.end(), [&](const auto& d) { return d.domain == r.domain; });
         if (it == out.end()) out.push_back({r.domain, {}, {}, {}});
     }

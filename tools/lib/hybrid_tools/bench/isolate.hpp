@@ -23,28 +23,27 @@
 #include <unistd.h>
 #include <hybrid/detail/gcc_false_positives.hpp>
 
-
 HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::bench {
 
 struct child_limits {
-    double wall_seconds = 0;     ///< kill the child (SIGKILL) after this long; 0 = never
-    std::size_t memory_mb = 0;   ///< address-space limit of the child (RLIMIT_AS); 0 = none
+    double wall_seconds = 0;   ///< kill the child (SIGKILL) after this long; 0 = never
+    std::size_t memory_mb = 0; ///< address-space limit of the child (RLIMIT_AS); 0 = none
 };
 
 enum class child_end {
-    finished,          ///< exited normally; `output` is what the body returned
-    killed_for_time,   ///< ran past child_limits::wall_seconds
-    out_of_memory,     ///< an allocation failed under the memory limit
-    failed,            ///< the body threw, or the child died of a signal; `output` says why
+    finished,        ///< exited normally; `output` is what the body returned
+    killed_for_time, ///< ran past child_limits::wall_seconds
+    out_of_memory,   ///< an allocation failed under the memory limit
+    failed,          ///< the body threw, or the child died of a signal; `output` says why
 };
 
 struct child_outcome {
-    std::size_t id = 0;        ///< the value start() returned
+    std::size_t id = 0; ///< the value start() returned
     child_end end = child_end::finished;
     std::string output;
-    double wall_seconds = 0;   ///< measured by the parent
-    double peak_rss_mb = 0;    ///< ru_maxrss of the child
+    double wall_seconds = 0; ///< measured by the parent
+    double peak_rss_mb = 0;  ///< ru_maxrss of the child
 };
 
 /// Children running at once; wait_any() returns them as they end.
@@ -80,11 +79,15 @@ public:
         }
         ::close(fds[1]);
         const auto now = clock::now();
-        running_.push_back({next_id_, pid, fds[0], now,
+        running_.push_back({next_id_,
+                            pid,
+                            fds[0],
+                            now,
                             limits.wall_seconds > 0 ? now + std::chrono::duration_cast<clock::duration>(
                                                                 std::chrono::duration<double>(limits.wall_seconds))
                                                     : clock::time_point::max(),
-                            {}, false});
+                            {},
+                            false});
         return next_id_++;
     }
 
@@ -170,7 +173,7 @@ private:
         out.id = c.id;
         out.output = std::move(c.output);
         out.wall_seconds = std::chrono::duration<double>(clock::now() - c.started).count();
-        out.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0;  // KiB on Linux
+        out.peak_rss_mb = static_cast<double>(usage.ru_maxrss) / 1024.0; // KiB on Linux
         if (kill_it)
             out.end = child_end::killed_for_time;
         else if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
@@ -179,8 +182,10 @@ private:
             out.end = child_end::out_of_memory;
         else {
             out.end = child_end::failed;
-            if (WIFSIGNALED(status)) out.output = std::string("killed by signal ") + ::strsignal(WTERMSIG(status));
-            else if (out.output.empty()) out.output = "exit code " + std::to_string(WEXITSTATUS(status));
+            if (WIFSIGNALED(status))
+                out.output = std::string("killed by signal ") + ::strsignal(WTERMSIG(status));
+            else if (out.output.empty())
+                out.output = "exit code " + std::to_string(WEXITSTATUS(status));
         }
         return out;
     }

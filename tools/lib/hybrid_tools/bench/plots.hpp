@@ -38,7 +38,7 @@ inline std::string colour_of(std::size_t k) {
     return std::string("lc rgb '") + colours[k % std::size(colours)] + "'";
 }
 inline std::string style_of(std::size_t k) {
-    static const int markers[] = {5, 7, 9, 11, 13, 15, 4, 8, 10, 12, 14, 1};  // 6, the open circle, marks stopped runs
+    static const int markers[] = {5, 7, 9, 11, 13, 15, 4, 8, 10, 12, 14, 1}; // 6, the open circle, marks stopped runs
     const std::size_t n = std::size(markers);
     return colour_of(k) + " pt " + std::to_string(markers[(k + k / n) % n]);
 }
@@ -65,9 +65,12 @@ inline std::string domain_plots(const domain_runs& d, const std::string& dir, st
                 const auto* r = d.find(i, c, mode::all);
                 const bool ran = r && r->status != run_status::error;
                 const double t = ran ? std::max(r->stats.time_all, time_floor) : 0;
-                if (ran && !r->stopped()) f << ' ' << t << " -";
-                else if (ran) f << " - " << t;
-                else f << " - -";
+                if (ran && !r->stopped())
+                    f << ' ' << t << " -";
+                else if (ran)
+                    f << " - " << t;
+                else
+                    f << " - -";
             }
             f << '\n';
         }
@@ -78,10 +81,11 @@ inline std::string domain_plots(const domain_runs& d, const std::string& dir, st
         for (const auto& c : d.configs) {
             std::vector<double> t;
             for (const auto* r : d.runs)
-                if (r->config == c && r->mode == mode::all && r->status == run_status::ok) t.push_back(r->stats.time_all);
+                if (r->config == c && r->mode == mode::all && r->status == run_status::ok)
+                    t.push_back(r->stats.time_all);
             std::sort(t.begin(), t.end());
-            f << "# " << c << "\n";  // a block per configuration (index in gnuplot)
-            if (t.empty()) f << "0 -\n";  // keeps the block, draws nothing
+            f << "# " << c << "\n";      // a block per configuration (index in gnuplot)
+            if (t.empty()) f << "0 -\n"; // keeps the block, draws nothing
             for (std::size_t k = 0; k < t.size(); ++k) f << k + 1 << ' ' << std::max(t[k], time_floor) << '\n';
             f << "\n\n";
         }
@@ -101,25 +105,29 @@ inline std::string domain_plots(const domain_runs& d, const std::string& dir, st
                         ++k;
                     }
                 f << ' ';
-                if (k) f << std::max(sum / k, count_floor);
-                else f << '-';
+                if (k)
+                    f << std::max(sum / k, count_floor);
+                else
+                    f << '-';
             }
             f << '\n';
         }
     }
-    auto both = [&](const std::string& name, const std::string& plot) {  // drawn to .tmp, renamed when complete
+    auto both = [&](const std::string& name, const std::string& plot) { // drawn to .tmp, renamed when complete
         images.push_back(base + "-" + name + ".png");
         images.push_back(base + "-" + name + ".svg");
-        return "set terminal pngcairo size 900,560 noenhanced\nset output " + gnuplot_quote(base + "-" + name + ".png.tmp") +
-               "\n" + plot + "set terminal svg size 900,560 noenhanced\nset output " +
-               gnuplot_quote(base + "-" + name + ".svg.tmp") + "\nreplot\nunset output\nreset\n";
+        return "set terminal pngcairo size 900,560 noenhanced\nset output " +
+               gnuplot_quote(base + "-" + name + ".png.tmp") + "\n" + plot +
+               "set terminal svg size 900,560 noenhanced\nset output " + gnuplot_quote(base + "-" + name + ".svg.tmp") +
+               "\nreplot\nunset output\nreset\n";
     };
     std::string time_all = "plot ";
     for (std::size_t k = 0; k < n; ++k) {
         const std::string column = std::to_string(2 * k + 2), stopped = std::to_string(2 * k + 3);
         time_all += (k ? ", " : "") + gnuplot_quote(base + "-time-all.dat") + " using 0:" + column +
-                    (k ? "" : ":xtic(1)") + " with linespoints " + style_of(k) + " title " + gnuplot_quote(d.configs[k]) +
-                    ", '' using 0:" + stopped + " with points " + colour_of(k) + " pt 6 ps 2.2 lw 2 notitle";
+                    (k ? "" : ":xtic(1)") + " with linespoints " + style_of(k) + " title " +
+                    gnuplot_quote(d.configs[k]) + ", '' using 0:" + stopped + " with points " + colour_of(k) +
+                    " pt 6 ps 2.2 lw 2 notitle";
     }
     time_all += ", NaN with points lc rgb 'black' pt 6 ps 2.2 title 'stopped by a limit'\n";
     std::string cactus = "plot ";
@@ -134,19 +142,28 @@ inline std::string domain_plots(const domain_runs& d, const std::string& dir, st
                                              "; open circles: runs a limit stopped, at the time reached)") +
                                "\nset logscale y\nset yrange [" + number(time_floor / 2) +
                                ":*]\nset ylabel 'seconds (log)'\nset xlabel 'instance'\nset key outside right\n"
-                               "set offsets 0.3, 0.3, 0, 0\nset grid ytics\n" + time_all);
-    gp += both("cactus", "set title " + gnuplot_quote(d.domain + ": instances whose ALL run finished, by time (" + floor_note + ")") +
-                             "\nset datafile missing '-'\nset logscale y\nset yrange [" + number(time_floor / 2) +
-                             ":*]\nset ylabel 'seconds (log)'\nset xlabel 'instances solved'\n"
-                             "set key outside right\nset xtics 1\nset xrange [0:" + std::to_string(d.instances.size()) + "]\n"
-                             "set grid\n" + cactus);
-    gp += both("check-effort", "set datafile missing '-'\nset title " +
-                                   gnuplot_quote(d.domain + ": low-level checks computed (mean per instance; 0 drawn as 1)") +
-                                   "\nset style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
-                                   "set logscale y\nset yrange [" + number(count_floor / 2) +
-                                   ":*]\nset ylabel 'checks (log)'\nset xtics rotate by -30\nset key top left\n"
-                                   "set grid ytics\nplot " + gnuplot_quote(base + "-check-effort.dat") +
-                                   " using 2:xtic(1) title 'FIRST', '' using 3 title 'ALL'\n");
+                               "set offsets 0.3, 0.3, 0, 0\nset grid ytics\n" +
+                               time_all);
+    gp += both("cactus",
+               "set title " +
+                   gnuplot_quote(d.domain + ": instances whose ALL run finished, by time (" + floor_note + ")") +
+                   "\nset datafile missing '-'\nset logscale y\nset yrange [" + number(time_floor / 2) +
+                   ":*]\nset ylabel 'seconds (log)'\nset xlabel 'instances solved'\n"
+                   "set key outside right\nset xtics 1\nset xrange [0:" +
+                   std::to_string(d.instances.size()) +
+                   "]\n"
+                   "set grid\n" +
+                   cactus);
+    gp += both(
+        "check-effort",
+        "set datafile missing '-'\nset title " +
+            gnuplot_quote(d.domain + ": low-level checks computed (mean per instance; 0 drawn as 1)") +
+            "\nset style data histograms\nset style histogram clustered gap 1\nset style fill solid 0.8 border -1\n"
+            "set logscale y\nset yrange [" +
+            number(count_floor / 2) +
+            ":*]\nset ylabel 'checks (log)'\nset xtics rotate by -30\nset key top left\n"
+            "set grid ytics\nplot " +
+            gnuplot_quote(base + "-check-effort.dat") + " using 2:xtic(1) title 'FIRST', '' using 3 title 'ALL'\n");
     return gp;
 }
 

@@ -30,20 +30,22 @@ inline const char* status_name(run_status s) {
 inline const char* mode_name(mode m) { return m == mode::first ? "first" : "all"; }
 
 struct run_record {
-    std::size_t run = 0;          ///< position in the whole sweep (before sharding)
+    std::size_t run = 0; ///< position in the whole sweep (before sharding)
     std::string instance, domain;
-    std::string config;           ///< the label, e.g. "PRE+INT"
-    std::string strategy;         ///< the SPEC, e.g. "leg=pre,bal=int"
+    std::string config;   ///< the label, e.g. "PRE+INT"
+    std::string strategy; ///< the SPEC, e.g. "leg=pre,bal=int"
     hybrid::mode mode = mode::first;
-    double timeout = 0;           ///< the run's time limit (s), 0 = none
+    double timeout = 0; ///< the run's time limit (s), 0 = none
     std::uint64_t max_plans = 0;
     run_status status = run_status::ok;
-    std::string error;            ///< why, when status is error
+    std::string error; ///< why, when status is error
     statistics stats;
     /// Stopped by the time or the memory limit (what the tables count in brackets).
     bool stopped() const { return status == run_status::timeout || status == run_status::memory_out; }
     /// An ALL run that stopped at max_plans: its plan count is a lower bound, not the total.
-    bool capped() const { return status == run_status::ok && mode == mode::all && max_plans > 0 && stats.plans >= max_plans; }
+    bool capped() const {
+        return status == run_status::ok && mode == mode::all && max_plans > 0 && stats.plans >= max_plans;
+    }
 };
 
 /// The JSON of the benchmark files: members in the order written.
@@ -131,9 +133,10 @@ inline statistics statistics_from_json(const json& t, const std::string& where) 
         const json& checks = t["checks"];
         if (!checks.is_array()) throw input_error(where + ": field 'checks' is not an array");
         for (const auto& c : checks)
-            s.checks.push_back({json_field<std::string>(c, "name", where), json_field<std::string>(c, "strategy", where),
-                                json_field<std::uint64_t>(c, "count", where), json_field<std::uint64_t>(c, "cache_hits", where),
-                                json_field<double>(c, "seconds", where), json_field<std::uint64_t>(c, "nogoods", where)});
+            s.checks.push_back(
+                {json_field<std::string>(c, "name", where), json_field<std::string>(c, "strategy", where),
+                 json_field<std::uint64_t>(c, "count", where), json_field<std::uint64_t>(c, "cache_hits", where),
+                 json_field<double>(c, "seconds", where), json_field<std::uint64_t>(c, "nogoods", where)});
     }
     s.infeasible_first = json_field<std::uint64_t>(t, "infeasible_first", where);
     s.infeasible_all = json_field<std::uint64_t>(t, "infeasible_all", where);
@@ -156,17 +159,11 @@ inline statistics statistics_from_json(const json& t, const std::string& where) 
 
 /// One line of runs.jsonl: the run's identity, then the statistics fields.
 inline std::string to_json_line(const run_record& r) {
-    json line = {{"run", r.run},
-                 {"instance", r.instance},
-                 {"domain", r.domain},
-                 {"config", r.config},
-                 {"strategy", r.strategy},
-                 {"mode", mode_name(r.mode)},
-                 {"timeout", r.timeout},
-                 {"max_plans", r.max_plans},
-                 {"status", status_name(r.status)}};
+    json line = {{"run", r.run},         {"instance", r.instance},   {"domain", r.domain},
+                 {"config", r.config},   {"strategy", r.strategy},   {"mode", mode_name(r.mode)},
+                 {"timeout", r.timeout}, {"max_plans", r.max_plans}, {"status", status_name(r.status)}};
     if (r.status == run_status::error) line["error"] = r.error;
-    line["capped"] = r.capped();  // derived, for readers of the file; not read back
+    line["capped"] = r.capped(); // derived, for readers of the file; not read back
     json stats = to_json(r.stats);
     for (auto& [key, value] : stats.items()) line[key] = std::move(value);
     return line.dump();
@@ -201,7 +198,7 @@ inline std::string csv_header() {
 }
 
 inline std::string csv_row(const run_record& r) {
-    auto field = [](const std::string& s) {  // RFC 4180: quote a field with a comma or a quote, double its quotes
+    auto field = [](const std::string& s) { // RFC 4180: quote a field with a comma or a quote, double its quotes
         if (s.find_first_of(",\"") == std::string::npos) return s;
         std::string out = "\"";
         for (char c : s) out += c == '"' ? std::string("\"\"") : std::string(1, c);
@@ -216,9 +213,9 @@ inline std::string csv_row(const run_record& r) {
     return std::to_string(r.run) + "," + field(r.instance) + "," + field(r.domain) + "," + field(r.config) + "," +
            field(r.strategy) + "," + mode_name(r.mode) + "," + status_name(r.status) + "," + num(r.timeout) + "," +
            std::to_string(r.max_plans) + "," + num(s.time_first) + "," + num(s.time_all) + "," + num(s.ll_time) + "," +
-           std::to_string(s.ll_count) + "," + std::to_string(s.infeasible_first) + "," + std::to_string(s.infeasible_all) +
-           "," + std::to_string(s.plans) + "," + num(s.feasible_pct) + "," + num(s.peak_rss_mb) + "," +
-           (s.timed_out ? "true" : "false") + "," + std::to_string(s.horizon) + "\n";
+           std::to_string(s.ll_count) + "," + std::to_string(s.infeasible_first) + "," +
+           std::to_string(s.infeasible_all) + "," + std::to_string(s.plans) + "," + num(s.feasible_pct) + "," +
+           num(s.peak_rss_mb) + "," + (s.timed_out ? "true" : "false") + "," + std::to_string(s.horizon) + "\n";
 }
 
 } // namespace hybrid::bench

@@ -24,14 +24,14 @@ HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::bench {
 
 struct sweep_options {
-    double timeout = 60;                 ///< seconds per run, 0 = none
-    std::uint64_t max_plans = 10000;     ///< the cap of ALL
-    std::size_t memory_mb = 0;           ///< address-space limit per run, 0 = none
-    double kill_grace = -1;              ///< seconds past the timeout before SIGKILL; < 0: 1 s + 10 % of the timeout
-    unsigned jobs = 1;                   ///< runs at once; 1 keeps timings free of contention
-    unsigned shard_index = 0, shard_count = 1;  ///< run only runs r with r % shard_count == shard_index
+    double timeout = 60;             ///< seconds per run, 0 = none
+    std::uint64_t max_plans = 10000; ///< the cap of ALL
+    std::size_t memory_mb = 0;       ///< address-space limit per run, 0 = none
+    double kill_grace = -1;          ///< seconds past the timeout before SIGKILL; < 0: 1 s + 10 % of the timeout
+    unsigned jobs = 1;               ///< runs at once; 1 keeps timings free of contention
+    unsigned shard_index = 0, shard_count = 1; ///< run only runs r with r % shard_count == shard_index
     std::vector<mode> modes = {mode::first, mode::all};
-    std::ostream* progress = nullptr;    ///< "[i/N] instance config mode elapsed" per finished run
+    std::ostream* progress = nullptr; ///< "[i/N] instance config mode elapsed" per finished run
 };
 
 template <class Instance> struct named_instance {
@@ -54,7 +54,8 @@ template <class Loader> auto load_instances(const std::vector<std::string>& path
 
 /// The configurations named in `labels` (all when it is empty), in the order named.
 template <class Instance>
-std::vector<configuration<Instance>> select(const std::vector<configuration<Instance>>& all, const std::vector<std::string>& labels) {
+std::vector<configuration<Instance>> select(const std::vector<configuration<Instance>>& all,
+                                            const std::vector<std::string>& labels) {
     if (labels.empty()) return all;
     std::vector<configuration<Instance>> out;
     for (const auto& l : labels) {
@@ -101,13 +102,14 @@ std::vector<run_record> sweep(const std::string& domain, const std::vector<confi
     const child_limits limits{opt.timeout > 0 ? opt.timeout + grace : 0, opt.memory_mb};
 
     child_pool pool;
-    std::map<std::size_t, planned_run> in_flight;  // child id -> run
+    std::map<std::size_t, planned_run> in_flight; // child id -> run
     std::vector<run_record> out;
     std::size_t next = 0;
     while (out.size() < runs.size()) {
         while (next < runs.size() && pool.running() < opt.jobs) {
             const planned_run p = runs[next++];
-            const solve_options so{.mode = p.mode, .max_plans = opt.max_plans, .timeout = opt.timeout, .keep_plans = false};
+            const solve_options so{
+                .mode = p.mode, .max_plans = opt.max_plans, .timeout = opt.timeout, .keep_plans = false};
             const auto& cfg = configs[p.config];
             const auto& in = instances[p.instance].instance;
             in_flight[pool.start([&] { return to_json(cfg.run(in, so)).dump(); }, limits)] = p;
@@ -127,17 +129,22 @@ std::vector<run_record> sweep(const std::string& domain, const std::vector<confi
         r.max_plans = opt.max_plans;
         switch (o.end) {
         case child_end::finished:
-            r.stats = statistics_from_json(parse_json(o.output, r.instance + " " + r.config), r.instance + " " + r.config);
+            r.stats =
+                statistics_from_json(parse_json(o.output, r.instance + " " + r.config), r.instance + " " + r.config);
             r.status = r.stats.timed_out ? run_status::timeout : run_status::ok;
             break;
-        case child_end::killed_for_time: r.status = run_status::timeout; break;
-        case child_end::out_of_memory: r.status = run_status::memory_out; break;
+        case child_end::killed_for_time:
+            r.status = run_status::timeout;
+            break;
+        case child_end::out_of_memory:
+            r.status = run_status::memory_out;
+            break;
         case child_end::failed:
             r.status = run_status::error;
             r.error = o.output;
             break;
         }
-        if (o.end != child_end::finished) {  // what is known of a run that did not report
+        if (o.end != child_end::finished) { // what is known of a run that did not report
             r.stats.timed_out = r.status == run_status::timeout;
             r.stats.time_all = o.wall_seconds;
         }
@@ -147,8 +154,8 @@ std::vector<run_record> sweep(const std::string& domain, const std::vector<confi
             const auto& last = out.back();
             char elapsed[32];
             std::snprintf(elapsed, sizeof elapsed, "%.2fs", o.wall_seconds);
-            *opt.progress << "[" << out.size() << "/" << runs.size() << "] " << last.instance << " " << last.config << " "
-                          << mode_name(last.mode) << " " << elapsed
+            *opt.progress << "[" << out.size() << "/" << runs.size() << "] " << last.instance << " " << last.config
+                          << " " << mode_name(last.mode) << " " << elapsed
                           << (last.status == run_status::ok ? "" : std::string(" ") + status_name(last.status))
                           << (last.error.empty() ? "" : ": " + last.error) << std::endl;
         }

@@ -31,8 +31,9 @@ inline std::string number(double x) {
 
 /// The mean of value(run) over the runs of (config, mode) that `counts`, and how many were stopped.
 template <class Value, class Counts = bool (*)(const run_record&)>
-std::string mean_cell(const domain_runs& d, const std::string& config, mode m, Value value,
-                      Counts counts = [](const run_record&) { return true; }) {
+std::string mean_cell(
+    const domain_runs& d, const std::string& config, mode m, Value value,
+    Counts counts = [](const run_record&) { return true; }) {
     double sum = 0;
     int n = 0, stopped = 0, capped = 0;
     for (const auto* r : d.runs)
@@ -57,17 +58,22 @@ inline std::string limits_line(const domain_runs& d) {
     int n = 0;
     for (const auto* x : d.runs) n += x->status == run_status::error;
     if (n) errors = "; " + std::to_string(n) + " runs failed and are left out (see runs.jsonl)";
-    return std::to_string(d.instances.size()) + " instances, time limit " + (r->timeout > 0 ? number(r->timeout) + " s" : "none") +
-           " per run, ALL capped at " + std::to_string(r->max_plans) + " plans" + errors + ".";
+    return std::to_string(d.instances.size()) + " instances, time limit " +
+           (r->timeout > 0 ? number(r->timeout) + " s" : "none") + " per run, ALL capped at " +
+           std::to_string(r->max_plans) + " plans" + errors + ".";
 }
 
 /// How a run ended, as a cell suffix: nothing for a complete run.
 inline std::string run_mark(const run_record& r) {
     switch (r.status) {
-    case run_status::timeout: return " (timeout)";
-    case run_status::memory_out: return " (memory)";
-    case run_status::error: return " (error)";
-    case run_status::ok: break;
+    case run_status::timeout:
+        return " (timeout)";
+    case run_status::memory_out:
+        return " (memory)";
+    case run_status::error:
+        return " (error)";
+    case run_status::ok:
+        break;
     }
     return r.capped() ? " (capped)" : "";
 }
@@ -87,15 +93,20 @@ inline std::string per_instance_table(const domain_runs& d) {
         for (const auto& c : d.configs) {
             std::string cell;
             if (const auto* f = d.find(i, c, mode::first)) {
-                if (f->status == run_status::error) cell += "FIRST –" + run_mark(*f);
-                else cell += "FIRST " + (f->stats.time_first >= 0 ? number(f->stats.time_first) + " s" : std::string("none")) +
-                             run_mark(*f);
+                if (f->status == run_status::error)
+                    cell += "FIRST –" + run_mark(*f);
+                else
+                    cell += "FIRST " +
+                            (f->stats.time_first >= 0 ? number(f->stats.time_first) + " s" : std::string("none")) +
+                            run_mark(*f);
             }
             if (const auto* a = d.find(i, c, mode::all)) {
                 if (!cell.empty()) cell += "<br>";
-                if (a->status == run_status::error) cell += "ALL –" + run_mark(*a);
-                else cell += "ALL " + number(a->stats.time_all) + " s, " + std::to_string(a->stats.plans) + " plans, " +
-                             std::to_string(a->stats.infeasible_all) + " infeasible" + run_mark(*a);
+                if (a->status == run_status::error)
+                    cell += "ALL –" + run_mark(*a);
+                else
+                    cell += "ALL " + number(a->stats.time_all) + " s, " + std::to_string(a->stats.plans) + " plans, " +
+                            std::to_string(a->stats.infeasible_all) + " infeasible" + run_mark(*a);
             }
             md += " " + (cell.empty() ? std::string("–") : cell) + " |";
         }
@@ -119,23 +130,32 @@ inline std::string markdown_tables(const std::vector<run_record>& records) {
         md += "| configuration | time (s) | low-level time (s) | low-level checks | peak memory (MB) |\n";
         md += "|---|---:|---:|---:|---:|\n";
         for (const auto& c : d.configs)
-            md += "| " + c + " | " + first_all_cell(d, c, [](const run_record& r) {
-                      return r.mode == mode::first && r.stats.time_first >= 0 ? r.stats.time_first : r.stats.time_all;
-                  }) + " | " + first_all_cell(d, c, [](const run_record& r) { return r.stats.ll_time; }) + " | " +
-                  first_all_cell(d, c, [](const run_record& r) { return static_cast<double>(r.stats.ll_count); }) + " | " +
-                  first_all_cell(d, c, [](const run_record& r) { return r.stats.peak_rss_mb; }) + " |\n";
+            md += "| " + c + " | " +
+                  first_all_cell(d, c,
+                                 [](const run_record& r) {
+                                     return r.mode == mode::first && r.stats.time_first >= 0 ? r.stats.time_first
+                                                                                             : r.stats.time_all;
+                                 }) +
+                  " | " + first_all_cell(d, c, [](const run_record& r) { return r.stats.ll_time; }) + " | " +
+                  first_all_cell(d, c, [](const run_record& r) { return static_cast<double>(r.stats.ll_count); }) +
+                  " | " + first_all_cell(d, c, [](const run_record& r) { return r.stats.peak_rss_mb; }) + " |\n";
         md += "\n### Table II — solution quality (" + d.domain + ")\n\n";
         md += "| configuration | infeasible candidates FIRST / ALL | plans (ALL) | feasible % (ALL) |\n";
         md += "|---|---:|---:|---:|\n";
         for (const auto& c : d.configs)
-            md += "| " + c + " | " + detail::mean_cell(d, c, mode::first, [](const run_record& r) {
-                      return static_cast<double>(r.stats.infeasible_first);
-                  }) + " / " + detail::mean_cell(d, c, mode::all, [](const run_record& r) {
-                      return static_cast<double>(r.stats.infeasible_all);
-                  }) + " | " + detail::mean_cell(d, c, mode::all, [](const run_record& r) {
-                      return static_cast<double>(r.stats.plans);
-                  }) + " | " + detail::mean_cell(d, c, mode::all, [](const run_record& r) { return r.stats.feasible_pct; },
-                                                 [](const run_record& r) { return r.stats.plans + r.stats.infeasible_all > 0; }) +
+            md += "| " + c + " | " +
+                  detail::mean_cell(d, c, mode::first,
+                                    [](const run_record& r) { return static_cast<double>(r.stats.infeasible_first); }) +
+                  " / " +
+                  detail::mean_cell(d, c, mode::all,
+                                    [](const run_record& r) { return static_cast<double>(r.stats.infeasible_all); }) +
+                  " | " +
+                  detail::mean_cell(d, c, mode::all,
+                                    [](const run_record& r) { return static_cast<double>(r.stats.plans); }) +
+                  " | " +
+                  detail::mean_cell(
+                      d, c, mode::all, [](const run_record& r) { return r.stats.feasible_pct; },
+                      [](const run_record& r) { return r.stats.plans + r.stats.infeasible_all > 0; }) +
                   " |\n";
         md += "\n### Per instance (" + d.domain + ")\n\n" + detail::per_instance_table(d) + "\n";
     }

@@ -18,10 +18,10 @@ HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::cli {
 
 struct bench_request {
-    std::vector<std::string> instance_paths;  ///< the files, folders expanded
-    std::vector<std::string> configs;         ///< labels; empty: all of the domain
-    std::string domain;                       ///< --domain, when the tool asks for it
-    std::string out;                          ///< --out DIR
+    std::vector<std::string> instance_paths; ///< the files, folders expanded
+    std::vector<std::string> configs;        ///< labels; empty: all of the domain
+    std::string domain;                      ///< --domain, when the tool asks for it
+    std::string out;                         ///< --out DIR
     bool dry_run = false;
     bench::sweep_options options;
 };
@@ -29,9 +29,9 @@ struct bench_request {
 /// What --help says of the tool.
 struct bench_help {
     std::string tool = "hybrid-bench";
-    std::string domains;    ///< "legged|manipulation": the tool has --domain; empty: one domain, no --domain
-    std::string configs;    ///< the configuration labels, listed after the options
-    bool dry_run = false;   ///< --dry-run is offered
+    std::string domains;  ///< "legged|manipulation": the tool has --domain; empty: one domain, no --domain
+    std::string configs;  ///< the configuration labels, listed after the options
+    bool dry_run = false; ///< --dry-run is offered
 };
 
 /// The instance files PATH names: itself, or the *.json files of the folder, sorted.
@@ -49,22 +49,26 @@ inline std::vector<std::string> instance_files(const std::string& path) {
 
 inline bench_request parse_bench_command_line(int argc, const char* const* argv, const bench_help& help) {
     const std::string domain_usage = help.domains.empty() ? "" : " --domain " + help.domains;
-    command_line cl(help.tool,
-                    help.tool + " --instances PATH" + domain_usage + " [--configs LIST] [--timeout S] [--max-plans N]\n"
-                        "           [--memory-limit MB] [--jobs J] [--shard I/N]" + (help.dry_run ? " [--dry-run]" : "") +
-                        " --out DIR\n       " + help.tool + " merge" + (help.dry_run ? " [--partial]" : "") +
-                        " --out DIR SHARD_DIR...",
-                    "Runs each configuration on each instance for FIRST and ALL, each run in a child process of its own, and\n"
-                    "writes into DIR: runs.jsonl, runs.csv, tables.md (Tables I and II, and per instance) and plots.");
+    command_line cl(
+        help.tool,
+        help.tool + " --instances PATH" + domain_usage +
+            " [--configs LIST] [--timeout S] [--max-plans N]\n"
+            "           [--memory-limit MB] [--jobs J] [--shard I/N]" +
+            (help.dry_run ? " [--dry-run]" : "") + " --out DIR\n       " + help.tool + " merge" +
+            (help.dry_run ? " [--partial]" : "") + " --out DIR SHARD_DIR...",
+        "Runs each configuration on each instance for FIRST and ALL, each run in a child process of its own, and\n"
+        "writes into DIR: runs.jsonl, runs.csv, tables.md (Tables I and II, and per instance) and plots.");
     bench_request r;
     std::vector<std::string> paths;
     std::string configs, timeout, max_plans, memory, jobs, shard;
-    cl.values("--instances", paths, "PATH", "an instance file, or a folder whose *.json files are instances (repeatable)");
+    cl.values("--instances", paths, "PATH",
+              "an instance file, or a folder whose *.json files are instances (repeatable)");
     if (!help.domains.empty()) cl.value("--domain", r.domain, "NAME", "the domain: " + help.domains);
     cl.value("--configs", configs, "LIST", "comma-separated configuration labels (default: all of the domain)");
     cl.value("--timeout", timeout, "S", "seconds per run (default 60; 0: none)");
     cl.value("--max-plans", max_plans, "N", "the cap of ALL (default 10000)");
-    cl.value("--memory-limit", memory, "MB", "address-space limit per run (default: none); a run over it is a memory-out");
+    cl.value("--memory-limit", memory, "MB",
+             "address-space limit per run (default: none); a run over it is a memory-out");
     cl.value("--jobs", jobs, "J",
              "runs at once (default 1: runs then do not compete for cores and memory bandwidth, so their times are "
              "comparable; more is faster but noisier)");
@@ -81,9 +85,11 @@ inline bench_request parse_bench_command_line(int argc, const char* const* argv,
     r.configs = split_list(configs);
     if (!timeout.empty()) {
         r.options.timeout = number<double>("--timeout", timeout, "a non-negative number of seconds");
-        if (r.options.timeout < 0) throw command_line_error("--timeout expects a non-negative number of seconds, not '" + timeout + "'");
+        if (r.options.timeout < 0)
+            throw command_line_error("--timeout expects a non-negative number of seconds, not '" + timeout + "'");
     }
-    if (!max_plans.empty()) r.options.max_plans = number<std::uint64_t>("--max-plans", max_plans, "a non-negative integer");
+    if (!max_plans.empty())
+        r.options.max_plans = number<std::uint64_t>("--max-plans", max_plans, "a non-negative integer");
     if (!memory.empty()) r.options.memory_mb = number<std::size_t>("--memory-limit", memory, "a number of megabytes");
     if (!jobs.empty()) r.options.jobs = number<unsigned>("--jobs", jobs, "a positive integer");
     if (!shard.empty()) {
@@ -104,20 +110,24 @@ struct merge_request {
     bool partial = false;
 };
 
-inline merge_request parse_merge_command_line(int argc, const char* const* argv, const std::string& tool, bool partial) {
+inline merge_request parse_merge_command_line(int argc, const char* const* argv, const std::string& tool,
+                                              bool partial) {
     command_line cl(tool + " merge", tool + " merge" + (partial ? " [--partial]" : "") + " --out DIR SHARD_DIR...",
                     "Combines the output folders of shards (--shard I/N) into the tables of the whole sweep.");
     merge_request r;
     cl.value("--out", r.out, "DIR", "the output folder");
-    if (partial) cl.flag("--partial", r.partial, "merge the shards that are there; without it a missing shard is an error");
+    if (partial)
+        cl.flag("--partial", r.partial, "merge the shards that are there; without it a missing shard is an error");
     cl.operands("SHARD_DIR", r.shards, "the shards' output folders");
     cl.parse(argc, argv);
-    if (r.out.empty() || r.shards.empty()) throw command_line_error("merge: needs --out DIR and at least one SHARD_DIR");
+    if (r.out.empty() || r.shards.empty())
+        throw command_line_error("merge: needs --out DIR and at least one SHARD_DIR");
     return r;
 }
 
 /// Writes the outputs and says so on stderr; a missing gnuplot is a note, not a failure.
-inline void write_bench_outputs(const std::string& tool, const std::vector<bench::run_record>& records, const std::string& out) {
+inline void write_bench_outputs(const std::string& tool, const std::vector<bench::run_record>& records,
+                                const std::string& out) {
     if (!bench::write_outputs(records, out))
         std::cerr << tool << ": the plots could not be drawn (is gnuplot installed? see " << out << "/plots.log)\n";
     std::cerr << tool << ": " << records.size() << " runs written to " << out << "\n";

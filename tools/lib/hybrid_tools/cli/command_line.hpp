@@ -36,7 +36,7 @@ class command_line {
 public:
     /// `usage` is the first line of --help after "usage: ", `about` the text below it.
     command_line(std::string tool, std::string usage, std::string about) : tool_(std::move(tool)), app_(about, tool_) {
-        app_.allow_extras();  // reported by parse(), in the tools' words
+        app_.allow_extras(); // reported by parse(), in the tools' words
         app_.set_version_flag("--version", tool_ + " " + version_string(), "print the version and exit");
         auto formatter = std::make_shared<help_formatter>("usage: " + usage + "\n\n" + about + "\n");
         formatter->column_width(22);
@@ -45,14 +45,18 @@ public:
 
     /// An option with a value, kept as text (empty: not given).
     CLI::Option* value(const std::string& name, std::string& target, const std::string& type, const std::string& help) {
-        auto* o = app_.add_option(name, target, help)->type_name(type)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+        auto* o =
+            app_.add_option(name, target, help)->type_name(type)->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
         options_.push_back(o);
         return o;
     }
     /// An option with a value that may be given several times (--instances).
     CLI::Option* values(const std::string& name, std::vector<std::string>& target, const std::string& type,
                         const std::string& help) {
-        return app_.add_option(name, target, help)->type_name(type)->expected(1)->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+        return app_.add_option(name, target, help)
+            ->type_name(type)
+            ->expected(1)
+            ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
     }
     /// An option without a value.
     CLI::Option* flag(const std::string& name, bool& target, const std::string& help) {
@@ -79,7 +83,7 @@ public:
         } catch (const CLI::CallForVersion& v) {
             std::cout << v.what() << '\n';
             throw finished{exit_completed};
-        } catch (const CLI::ArgumentMismatch& e) {  // "--x: 1 required TYPE missing"
+        } catch (const CLI::ArgumentMismatch& e) { // "--x: 1 required TYPE missing"
             const std::string what = e.what();
             throw command_line_error(what.substr(0, what.find(':')) + " needs a value");
         } catch (const CLI::ParseError& e) {
@@ -116,7 +120,8 @@ template <class T> T number(std::string_view flag, std::string_view text, std::s
     bool ok = ec == std::errc{} && end == text.data() + text.size();
     if constexpr (std::is_floating_point_v<T>) ok = ok && std::isfinite(x);
     if (!ok)
-        throw command_line_error(std::string(flag) + " expects " + std::string(expected) + ", not '" + std::string(text) + "'");
+        throw command_line_error(std::string(flag) + " expects " + std::string(expected) + ", not '" +
+                                 std::string(text) + "'");
     return x;
 }
 

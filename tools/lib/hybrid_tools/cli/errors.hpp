@@ -19,12 +19,12 @@
 HYBRID_GCC_FALSE_POSITIVES_OFF
 namespace hybrid::cli {
 
-inline constexpr int exit_completed = 0;      ///< the run completed, with plans or without
-inline constexpr int exit_bad_input = 1;      ///< bad input or usage (message on stderr)
-inline constexpr int exit_internal = 2;       ///< an internal error (message on stderr)
-inline constexpr int exit_timed_out = 3;      ///< the time limit stopped the run
-inline constexpr int exit_memory_out = 4;     ///< the memory limit stopped the run
-inline constexpr int exit_interrupted = 130;  ///< SIGINT stopped the run, as shells count it
+inline constexpr int exit_completed = 0;     ///< the run completed, with plans or without
+inline constexpr int exit_bad_input = 1;     ///< bad input or usage (message on stderr)
+inline constexpr int exit_internal = 2;      ///< an internal error (message on stderr)
+inline constexpr int exit_timed_out = 3;     ///< the time limit stopped the run
+inline constexpr int exit_memory_out = 4;    ///< the memory limit stopped the run
+inline constexpr int exit_interrupted = 130; ///< SIGINT stopped the run, as shells count it
 
 /// A bad command line: the message is followed by a pointer to --help.
 struct command_line_error : input_error {

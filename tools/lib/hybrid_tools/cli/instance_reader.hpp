@@ -65,7 +65,8 @@ public:
         const json& j = get(field);
         if (!j.is_number()) fail(field, "expected a number, got " + std::string(j.type_name()));
         const double x = j.get<double>();
-        if (!(x >= min && x <= max)) fail(field, "expected a number in [" + num(min) + ", " + num(max) + "], got " + j.dump());
+        if (!(x >= min && x <= max))
+            fail(field, "expected a number in [" + num(min) + ", " + num(max) + "], got " + j.dump());
         return x;
     }
     double number(const std::string& field, double min, double max, double fallback) {
@@ -77,7 +78,9 @@ public:
         return j.get<std::string>();
     }
     /// A cell [x, y] of a width x height grid.
-    std::array<int, 2> cell(const std::string& field, int width, int height) { return cell_of(get(field), field, width, height); }
+    std::array<int, 2> cell(const std::string& field, int width, int height) {
+        return cell_of(get(field), field, width, height);
+    }
     /// An array of cells; `count` >= 0 demands exactly that many.
     std::vector<std::array<int, 2>> cells(const std::string& field, int width, int height, int count = -1) {
         const json& j = get(field);
@@ -85,7 +88,8 @@ public:
         if (count >= 0 && j.size() != static_cast<std::size_t>(count))
             fail(field, "expected " + std::to_string(count) + " cells, got " + std::to_string(j.size()));
         std::vector<std::array<int, 2>> out;
-        for (std::size_t i = 0; i < j.size(); ++i) out.push_back(cell_of(j[i], field + "[" + std::to_string(i) + "]", width, height));
+        for (std::size_t i = 0; i < j.size(); ++i)
+            out.push_back(cell_of(j[i], field + "[" + std::to_string(i) + "]", width, height));
         return out;
     }
 
@@ -107,10 +111,12 @@ private:
         return *it;
     }
     int integer_of(const json& j, const std::string& field, int min, int max) const {
-        if (!j.is_number_integer()) fail(field, "expected an integer, got " + (j.is_number() ? j.dump() : std::string(j.type_name())));
+        if (!j.is_number_integer())
+            fail(field, "expected an integer, got " + (j.is_number() ? j.dump() : std::string(j.type_name())));
         const auto x = j.get<long long>();
         if (x < min || x > max)
-            fail(field, "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + j.dump());
+            fail(field,
+                 "expected an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "], got " + j.dump());
         return static_cast<int>(x);
     }
     std::array<int, 2> cell_of(const json& j, const std::string& field, int width, int height) const {

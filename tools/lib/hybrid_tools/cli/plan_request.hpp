@@ -18,26 +18,26 @@ namespace hybrid::cli {
 
 struct plan_request {
     std::string instance_path;
-    std::string strategy;                     ///< the SPEC text, e.g. "leg=pre,bal=int"
-    solve_options options;                    ///< mode, max_plans, timeout, incremental_max
+    std::string strategy;  ///< the SPEC text, e.g. "leg=pre,bal=int"
+    solve_options options; ///< mode, max_plans, timeout, incremental_max
     bool print_plans = false;
-    std::optional<std::string> dimacs_path;   ///< --dimacs OUT
-    std::optional<std::string> dump_check;    ///< --dump-check NAME
-    std::uint64_t memory_limit_mb = 0;        ///< --memory-limit MB, 0 = none
-    std::optional<std::string> render_path;   ///< --render FILE.html|FILE.svg: draw the first plan found
-    bool explain = false;                     ///< --explain: the first plan's history on stderr
-    unsigned portfolio = 1;                   ///< --portfolio N: N SAT configurations race (hybrid/portfolio.hpp)
-    bool state_space = false;                 ///< --search states: the state-space search template
-    bool progress = false;                    ///< --progress: plans, candidates, conflicts on stderr now and then
+    std::optional<std::string> dimacs_path; ///< --dimacs OUT
+    std::optional<std::string> dump_check;  ///< --dump-check NAME
+    std::uint64_t memory_limit_mb = 0;      ///< --memory-limit MB, 0 = none
+    std::optional<std::string> render_path; ///< --render FILE.html|FILE.svg: draw the first plan found
+    bool explain = false;                   ///< --explain: the first plan's history on stderr
+    unsigned portfolio = 1;                 ///< --portfolio N: N SAT configurations race (hybrid/portfolio.hpp)
+    bool state_space = false;               ///< --search states: the state-space search template
+    bool progress = false;                  ///< --progress: plans, candidates, conflicts on stderr now and then
 };
 
 /// What --help says of the tool: its name, what it plans, the domain's checks.
 struct plan_help {
-    std::string tool;              ///< empty: the program's name (argv[0] without its folder)
+    std::string tool; ///< empty: the program's name (argv[0] without its folder)
     std::string about = "Plans an instance with a strategy per low-level check.";
-    std::string checks = "";       ///< e.g. "legged: leg, bal; manipulation: rob, pay"
-    bool dump_check = false;       ///< --dump-check is offered
-    bool render = false;           ///< --render is offered
+    std::string checks = ""; ///< e.g. "legged: leg, bal; manipulation: rob, pay"
+    bool dump_check = false; ///< --dump-check is offered
+    bool render = false;     ///< --render is offered
 };
 
 inline std::string plan_footer(const plan_help& h) {
@@ -109,7 +109,8 @@ inline plan_request parse_plan_command_line(int argc, const char* const* argv, c
                       << " conflicts, " << p.elapsed << " s\n";
         };
     if (!mode.empty()) {
-        if (mode != "first" && mode != "all") throw command_line_error("--mode expects first or all, not '" + mode + "'");
+        if (mode != "first" && mode != "all")
+            throw command_line_error("--mode expects first or all, not '" + mode + "'");
         r.options.mode = mode == "first" ? hybrid::mode::first : hybrid::mode::all;
     }
     if (!max_plans.empty()) {
@@ -123,7 +124,8 @@ inline plan_request parse_plan_command_line(int argc, const char* const* argv, c
     }
     if (!memory.empty()) {
         r.memory_limit_mb = number<std::uint64_t>("--memory-limit", memory, "a positive number of megabytes");
-        if (r.memory_limit_mb == 0) throw command_line_error("--memory-limit expects a positive number of megabytes, not 0");
+        if (r.memory_limit_mb == 0)
+            throw command_line_error("--memory-limit expects a positive number of megabytes, not 0");
     }
     if (!incremental.empty()) {
         r.options.incremental_max = number<int>("--incremental", incremental, "a makespan (a non-negative integer)");
@@ -146,7 +148,8 @@ inline plan_request parse_plan_command_line(int argc, const char* const* argv, c
     if (!r.dump_check) {
         if (r.strategy.empty()) throw command_line_error("--strategy SPEC is required (e.g. --strategy all=int)");
         if (mode.empty()) throw command_line_error("--mode first|all is required");
-        if (r.portfolio > 1 && r.options.mode != hybrid::mode::first) throw command_line_error("--portfolio needs --mode first");
+        if (r.portfolio > 1 && r.options.mode != hybrid::mode::first)
+            throw command_line_error("--portfolio needs --mode first");
     }
     return r;
 }

@@ -38,20 +38,23 @@ template <class D> struct plan_hooks {
 };
 
 /// "leg=pre,bal=int": every check named, in the domain's order.
-inline std::string normalised_spec(const std::vector<std::string>& checks, const std::vector<strategy_choice>& choices) {
+inline std::string normalised_spec(const std::vector<std::string>& checks,
+                                   const std::vector<strategy_choice>& choices) {
     std::string out;
-    for (std::size_t k = 0; k < checks.size(); ++k) out += (k ? "," : "") + checks[k] + "=" + strategy_label(choices[k]);
+    for (std::size_t k = 0; k < checks.size(); ++k)
+        out += (k ? "," : "") + checks[k] + "=" + strategy_label(choices[k]);
     return out;
 }
 
 /// Writes to PATH.tmp, then renames it to PATH, so that PATH is never half written.
-template <class Planner> void write_dimacs_file(const Planner& planner, const std::string& path, const solve_options& options) {
+template <class Planner>
+void write_dimacs_file(const Planner& planner, const std::string& path, const solve_options& options) {
     const std::string temporary = path + ".tmp";
     {
         std::ofstream out(temporary, std::ios::binary);
         try {
             if (out) planner.write_dimacs(out, options);
-        } catch (...) {  // e.g. Pre refused: no CNF, and no temporary left behind
+        } catch (...) { // e.g. Pre refused: no CNF, and no temporary left behind
             out.close();
             std::remove(temporary.c_str());
             throw;
@@ -68,8 +71,9 @@ template <class Planner> void write_dimacs_file(const Planner& planner, const st
 }
 
 /// Plans `in` as `r` asks and prints the JSON report; returns the exit code.
-template <class D> int run_plan(const typename D::instance& in, const plan_request& r, const plan_hooks<D>& hooks = {},
-                                const std::string& tool = "hybrid-plan") {
+template <class D>
+int run_plan(const typename D::instance& in, const plan_request& r, const plan_hooks<D>& hooks = {},
+             const std::string& tool = "hybrid-plan") {
     const std::vector<std::string> checks = check_names<D>();
     if (r.dump_check) {
         if (!hooks.dump_check) throw command_line_error("--dump-check: this tool has no check tables to print");
@@ -95,7 +99,8 @@ template <class D> int run_plan(const typename D::instance& in, const plan_reque
         std::size_t winner = 0;
         solve_result result;
         if (r.state_space) {
-            if (r.portfolio > 1) throw command_line_error("--portfolio races SAT configurations; it does not apply to --search states");
+            if (r.portfolio > 1)
+                throw command_line_error("--portfolio races SAT configurations; it does not apply to --search states");
             int n = r.options.makespan;
             if constexpr (requires { in.horizon; })
                 if (n < 0) n = static_cast<int>(in.horizon);
@@ -111,15 +116,18 @@ template <class D> int run_plan(const typename D::instance& in, const plan_reque
         }
         result.stats.peak_rss_mb = tools::peak_rss_mb();
         if (r.explain) {
-            if (!result.plans.empty()) model::explain_plan<D>(std::cerr, in, planner.problem(), result.plans.front());
-            else if (!result.stats.timed_out)  // why no plan, at the largest makespan tried
-                std::cerr << describe(diagnose<D>(in, planner.problem(), r.options,
-                                                  r.options.incremental_max >= 0 ? r.options.incremental_max
-                                                                                 : result.stats.horizon));
+            if (!result.plans.empty())
+                model::explain_plan<D>(std::cerr, in, planner.problem(), result.plans.front());
+            else if (!result.stats.timed_out) // why no plan, at the largest makespan tried
+                std::cerr << describe(
+                    diagnose<D>(in, planner.problem(), r.options,
+                                r.options.incremental_max >= 0 ? r.options.incremental_max : result.stats.horizon));
         }
         if (r.render_path) {
-            if (result.plans.empty()) std::cerr << tool << ": --render: no feasible plan to draw\n";
-            else hooks.render(*r.render_path, in, planner.problem(), result.plans.front());
+            if (result.plans.empty())
+                std::cerr << tool << ": --render: no feasible plan to draw\n";
+            else
+                hooks.render(*r.render_path, in, planner.problem(), result.plans.front());
         }
 
         const bool incremental = r.options.incremental_max >= 0;
@@ -153,10 +161,12 @@ template <class Body> int run_planning_tool(const std::string& tool, plan_reques
     const auto out_of_memory = [&]() -> int {
         if (!guard.claim_report()) guard.wait_for_exit();
         std::cerr << tool << ": out of memory"
-                  << (r.memory_limit_mb ? " (--memory-limit " + std::to_string(r.memory_limit_mb) + " MB)" : "") << '\n';
+                  << (r.memory_limit_mb ? " (--memory-limit " + std::to_string(r.memory_limit_mb) + " MB)" : "")
+                  << '\n';
         guard.report_partial("memory_out", exit_memory_out);
     };
-    return run_tool(tool, [&] { return body(guard); }, out_of_memory);
+    return run_tool(
+        tool, [&] { return body(guard); }, out_of_memory);
 }
 
 /// Arms the guard for the parsed request: the watchdog, SIGINT, the memory limit.

@@ -40,7 +40,7 @@ public:
     /// Arms SIGINT, the watchdog (with a timeout > 0) and the memory limit (MB > 0).
     void start(double timeout, std::uint64_t memory_limit_mb) {
         std::signal(SIGINT, [](int) { instance().interrupted_.store(true); });
-        std::thread([this, timeout] { watch(timeout); }).detach();  // before the limit: a thread needs its stack
+        std::thread([this, timeout] { watch(timeout); }).detach(); // before the limit: a thread needs its stack
         if (memory_limit_mb > 0) {
             const rlim_t bytes = static_cast<rlim_t>(memory_limit_mb) << 20;
             const rlimit limit{bytes, bytes};
@@ -84,7 +84,7 @@ public:
         out["timed_out"] = std::string(reason) == "timed_out";
         out["memory_out"] = std::string(reason) == "memory_out";
         out["interrupted"] = std::string(reason) == "interrupted";
-        out["partial"] = true;  // the statistics the search could not hand over are missing
+        out["partial"] = true; // the statistics the search could not hand over are missing
         std::cout << out.dump(2) << '\n' << std::flush;
         std::fflush(nullptr);
         std::_Exit(exit_code);
@@ -99,10 +99,10 @@ private:
         for (;;) {
             std::this_thread::sleep_for(std::chrono::milliseconds(5));
             if (interrupted_.load() && interrupted_at < 0) interrupted_at = elapsed();
-            const bool overdue = (deadline > 0 && elapsed() >= deadline) ||
-                                 (interrupted_at >= 0 && elapsed() >= interrupted_at + 0.5);
+            const bool overdue =
+                (deadline > 0 && elapsed() >= deadline) || (interrupted_at >= 0 && elapsed() >= interrupted_at + 0.5);
             if (!overdue) continue;
-            if (!claim_report()) return;  // the normal output is being printed
+            if (!claim_report()) return; // the normal output is being printed
             if (interrupted_at >= 0) report_partial("interrupted", exit_interrupted);
             report_partial("timed_out", exit_timed_out);
         }
