@@ -53,11 +53,10 @@ struct outcome {
     std::set<std::string> set() const { return {plans.begin(), plans.end()}; }
 };
 
-template <class D, class Engine>
-outcome solve(const typename D::instance& in, const model::ground_problem& g, const std::string& spec,
-              const solve_options& opt, int n) {
-    Engine e(in, g, table<D>(spec), opt);
-    auto r = e.run(n);
+/// A run's plans as canonical strings, each checked by the independent validator.
+template <class D>
+outcome outcome_of(const typename D::instance& in, const model::ground_problem& g, const std::string& spec,
+                   const solve_result& r) {
     outcome out{{}, {}, r.stats};
     for (const auto& p : r.plans) {
         out.plans.push_back(canonical(g, p));
@@ -67,20 +66,20 @@ outcome solve(const typename D::instance& in, const model::ground_problem& g, co
     return out;
 }
 
+template <class D, class Engine>
+outcome solve(const typename D::instance& in, const model::ground_problem& g, const std::string& spec,
+              const solve_options& opt, int n) {
+    Engine e(in, g, table<D>(spec), opt);
+    return outcome_of<D>(in, g, spec, e.run(n));
+}
+
 /// The SAT search's planner for the spec (run-time dispatch), at makespan n.
 template <class D>
 outcome solve_sat(const typename D::instance& in, const model::ground_problem& g, const std::string& spec,
                   const solve_options& opt, int n) {
     solve_options o = opt;
     o.makespan = n;
-    auto r = make_planner<D>(in, parse_strategy_spec(spec, names<D>()))->solve(o);
-    outcome out{{}, {}, r.stats};
-    for (const auto& p : r.plans) {
-        out.plans.push_back(canonical(g, p));
-        if (auto why = model::validate<D>(in, g, p, spec != "all=none"))
-            out.invalid.push_back(out.plans.back() + ": " + *why);
-    }
-    return out;
+    return outcome_of<D>(in, g, spec, make_planner<D>(in, parse_strategy_spec(spec, names<D>()))->solve(o));
 }
 
 /// Both searches on one instance: the same plans (all of them when neither is capped).
