@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <tuple>
+#include <type_traits>
 
 #include "composition.hpp"
 #include "context.hpp"
@@ -54,34 +55,27 @@ private:
         return check_context(s, static_cast<std::int32_t>(comp::template index<Q>()));
     }
 
+    /// Calls f(q, ctx) on each policy q behind p, with q's context.
+    template <class F> static void each(void* p, engine_services& s, F&& f) {
+        std::apply([&](auto&... q) { (f(q, context_of<std::remove_reference_t<decltype(q)>>(s)), ...); },
+                   *static_cast<policies*>(p));
+    }
     static void prepare_all(void* p, engine_services& s) {
-        auto one = [&]<class Q>(Q& q) {
-            if constexpr (strategy::prepares<Q, check_context>) {
-                check_context ctx = context_of<Q>(s);
-                q.prepare(ctx);
-            }
-        };
-        std::apply([&](auto&... q) { (one(q), ...); }, *static_cast<policies*>(p));
+        each(p, s, []<class Q>(Q& q, check_context ctx) {
+            if constexpr (strategy::prepares<Q, check_context>) q.prepare(ctx);
+        });
     }
     static void interleave_all(void* p, engine_services& s) {
-        auto one = [&]<class Q>(Q& q) {
-            if constexpr (strategy::interleaves<Q, check_context>) {
-                check_context ctx = context_of<Q>(s);
-                q.interleave(ctx);
-            }
-        };
-        std::apply([&](auto&... q) { (one(q), ...); }, *static_cast<policies*>(p));
+        each(p, s, []<class Q>(Q& q, check_context ctx) {
+            if constexpr (strategy::interleaves<Q, check_context>) q.interleave(ctx);
+        });
     }
     /// The strongest verdict of the policies on the current candidate.
     static verdict judge_all(void* p, engine_services& s) {
         verdict v = verdict::accept;
-        auto one = [&]<class Q>(Q& q) {
-            if constexpr (strategy::vets<Q, check_context>) {
-                check_context ctx = context_of<Q>(s);
-                v = std::max(v, q.on_candidate(ctx));
-            }
-        };
-        std::apply([&](auto&... q) { (one(q), ...); }, *static_cast<policies*>(p));
+        each(p, s, [&]<class Q>(Q& q, check_context ctx) {
+            if constexpr (strategy::vets<Q, check_context>) v = std::max(v, q.on_candidate(ctx));
+        });
         return v;
     }
 
