@@ -1,5 +1,6 @@
 // Every strategy spec of the legged domain against breadth-first enumeration, on random
-// 4x4 and 5x4 instances (planning_differential.hpp).
+// 4x4 and 5x4 instances (planning_differential.hpp): four of them, since each of the
+// eight specs with Pre on balance precomputes its million inputs on each.
 #include "legged/domain.hpp"
 #include "legged/planners.hpp"
 #include "legged/load.hpp"
@@ -8,7 +9,7 @@
 
 TEST_CASE("legged: all 64 strategy specs give the enumerated plans on random tiny instances", "[reliability][plan]") {
     reliability::every_spec_agrees_with_enumeration<legged::domain>(
-        7, 6,
+        7, 4,
         [](std::mt19937_64& rng) {
             const int width = 4 + static_cast<int>(rng() % 2), height = 4;
             nlohmann::json blocked = nlohmann::json::array(), legs = nlohmann::json::array();
