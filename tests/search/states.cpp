@@ -30,15 +30,9 @@ using namespace hybrid;
 
 namespace {
 
-template <class D> std::vector<std::string> names() {
-    std::vector<std::string> n;
-    for_each_type<typename D::checks>([&]<class C>(C*) { n.emplace_back(C::name); });
-    return n;
-}
-
 template <class D> strategy::strategy_table table(const std::string& spec) {
     strategy::strategy_table t;
-    for (const auto& c : parse_strategy_spec(spec, names<D>())) {
+    for (const auto& c : parse_strategy_spec(spec, check_names<D>())) {
         t.kinds.push_back(c.kind);
         t.lookahead.push_back(c.lookahead);
         if (c.kind == strategy_kind::replan) t.mode = c.mode;
@@ -79,7 +73,7 @@ outcome solve_sat(const typename D::instance& in, const model::ground_problem& g
                   const solve_options& opt, int n) {
     solve_options o = opt;
     o.makespan = n;
-    return outcome_of<D>(in, g, spec, make_planner<D>(in, parse_strategy_spec(spec, names<D>()))->solve(o));
+    return outcome_of<D>(in, g, spec, make_planner<D>(in, parse_strategy_spec(spec, check_names<D>()))->solve(o));
 }
 
 /// Both searches on one instance: the same plans (all of them when neither is capped).
