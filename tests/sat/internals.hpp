@@ -17,8 +17,10 @@ struct solver_internals {
     template <class S> static bool propagate_units(S& s) { return s.propagate_units(); }
     template <class S> static void backtrack(S& s, int level) { s.backtrack(level); }
     template <class S> static int analyze(S& s, unsigned& lbd) { return s.analyze(lbd); }
-    template <class S> static const std::vector<lit>& learnt_clause(const S& s) { return s.learnt_clause_; }
-    template <class S> static const std::vector<lit>& trail(const S& s) { return s.trail_; }
+    template <class S> static std::vector<lit> learnt_clause(const S& s) {
+        return {s.learnt_clause_.begin(), s.learnt_clause_.end()};
+    }
+    template <class S> static std::vector<lit> trail(const S& s) { return {s.trail_.begin(), s.trail_.end()}; }
     template <class S> static std::uint32_t reason(const S& s, var v) { return s.vars_[v].reason; }
     template <class S> static clause_ref add_learnt(S& s, std::vector<lit> c, unsigned lbd) {
         return s.attach(c, true, lbd);

@@ -39,7 +39,7 @@ template <class P> int solver<P>::analyze(unsigned& lbd) {
     assert(decision_level() > 0);
     assert(conflict_is_false());
     assert(trail_holds());
-    std::vector<lit>& out = learnt_clause_;
+    buffer<lit>& out = learnt_clause_;
     out.clear();
     out.push_back(no_lit); // room for the asserting literal
     const int current = decision_level();
@@ -104,7 +104,7 @@ template <class P> int solver<P>::analyze(unsigned& lbd) {
         if (vars_[out[i].variable()].reason == reason_none || !lit_redundant(out[i], abstract_levels))
             out[j++] = out[i];
     stats_.minimised_literals += out.size() - j;
-    out.resize(j);
+    out.shrink(j);
     for (lit l : analyze_toclear_) seen_[l.variable()] = 0;
 
     lbd = compute_lbd(out, out.size());
@@ -143,7 +143,7 @@ template <class P> bool solver<P>::lit_redundant(lit p, std::uint32_t abstract_l
             return true;
         }
         for (std::size_t k = top; k < analyze_toclear_.size(); ++k) seen_[analyze_toclear_[k].variable()] = 0;
-        analyze_toclear_.resize(top);
+        analyze_toclear_.shrink(top);
         return false;
     };
     while (!analyze_stack_.empty()) {
@@ -169,7 +169,7 @@ template <class P> bool solver<P>::lit_redundant(lit p, std::uint32_t abstract_l
 /// Ensures:  the clause is stored (a unit only as the level-0 assignment) and out[0] is true
 ///           with it as reason, so the watch invariant holds.
 template <class P> void solver<P>::learn(unsigned lbd) {
-    const std::vector<lit>& out = learnt_clause_;
+    const buffer<lit>& out = learnt_clause_;
     assert(values_[out[0].code] == 0);
     assert(out.size() == 1 ? decision_level() == 0
                            : values_[out[1].code] < 0 && vars_[out[1].variable()].level == decision_level());

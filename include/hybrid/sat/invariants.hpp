@@ -128,7 +128,7 @@ template <class P> bool solver<P>::conflict_is_false() const {
 }
 
 template <class P> bool solver<P>::learnt_clause_holds(int backjump, unsigned lbd) const {
-    const std::vector<lit>& out = learnt_clause_;
+    const buffer<lit>& out = learnt_clause_;
     const int current = decision_level();
     assert(!out.empty());
     assert(values_[out[0].code] < 0 && vars_[out[0].variable()].level == current);

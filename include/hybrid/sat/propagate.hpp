@@ -65,7 +65,6 @@ template <class P> var solver<P>::new_var() {
                             : 0.0);
     level_stamp_.resize(vars_.size() + 1, 0);
     order_.insert(v, activity_);
-    if (trail_.capacity() < vars_.size()) trail_.reserve(std::max<std::size_t>(2 * trail_.capacity(), vars_.size()));
     return v;
 }
 
@@ -170,7 +169,7 @@ template <class P> void solver<P>::backtrack(int level) {
         if (save) phase_[v] = l.negated();
         if (!order_.contains(v)) order_.insert(v, activity_);
     }
-    trail_.resize(limit);
+    trail_.shrink(limit);
     trail_limits_.resize(level);
     queue_head_ = limit;
     assert(trail_.empty() || vars_[trail_.back().variable()].level <= level);

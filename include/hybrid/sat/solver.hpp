@@ -26,6 +26,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "buffer.hpp"
 #include "clause_arena.hpp"
 #include "config.hpp"
 #include "heap.hpp"
@@ -127,7 +128,7 @@ private:
     // --- assignment and unit propagation (propagate.hpp) ---------------------------------------
     std::vector<std::int8_t> values_; // per literal code: 1 true, -1 false, 0 unassigned
     std::vector<var_data> vars_;      // per variable: level and reason
-    std::vector<lit> trail_;          // assigned literals in assignment order
+    buffer<lit> trail_;               // assigned literals in assignment order
     std::vector<int> trail_limits_;   // trail_ size when each decision level was opened
     std::size_t queue_head_ = 0;      // trail_[queue_head_..] still to propagate
     void assign(lit l, std::uint32_t reason);
@@ -150,9 +151,9 @@ private:
     std::uint32_t conflict_ = reason_none;   // reason encoding of the conflicting clause
     lit conflict_binary_[2];                 // its literals when it is binary
     std::vector<std::uint8_t> seen_;         // per variable: marked during analysis
-    std::vector<lit> learnt_clause_;         // analyze: the clause being learnt
-    std::vector<lit> analyze_stack_;         // lit_redundant: the DFS stack
-    std::vector<lit> analyze_toclear_;       // analyze: literals whose seen_ mark must be cleared
+    buffer<lit> learnt_clause_;              // analyze: the clause being learnt
+    buffer<lit> analyze_stack_;              // lit_redundant: the DFS stack
+    buffer<lit> analyze_toclear_;            // analyze: literals whose seen_ mark must be cleared
     std::vector<std::uint32_t> level_stamp_; // compute_lbd: per level, the stamp of the last visit
     std::uint32_t lbd_stamp_ = 0;            // compute_lbd: the current stamp
     int analyze(unsigned& lbd);              // first UIP; returns the backjump level
