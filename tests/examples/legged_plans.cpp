@@ -47,11 +47,11 @@ TEST_CASE("legged: post-checked configurations, ALL on ll-01 and FIRST on ll-02"
     for (const char* spec : {"all=repl", "leg=pre,bal=repl"}) check_first(instance("ll-02"), spec);
 }
 
-TEST_CASE("legged: post-checked configurations, ALL on ll-02 and FIRST on ll-03", "[.slow]") {
+TEST_CASE("legged: post-checked configurations, ALL on ll-02", "[.slow]") {
     // The three post-checked configurations agree on ll-01 (above); on ll-02, where each
-    // takes 20-30 s, the paper's PRE+REPL stands for them.
+    // takes 20-30 s, the paper's PRE+REPL stands for them. FIRST on ll-02 (above) takes
+    // the same path as FIRST on ll-03, which needs 80 k-110 k conflicts (17-29 s) more.
     check_all(instance("ll-02"), "leg=pre,bal=repl");
-    for (const char* spec : {"all=repl", "leg=pre,bal=repl"}) check_first(instance("ll-03"), spec);
 }
 
 TEST_CASE("legged: FILT on both checks stops at its limit with consistent partial statistics") {
