@@ -136,13 +136,27 @@ template <class D> std::vector<std::string> check_names() {
 
 } // namespace hybrid
 
-/// Declares that make_planner<D> (with every planner of D) is instantiated in
-/// another translation unit, by HYBRID_INSTANTIATE_PLANNERS(D).
+// What every planner of D runs: the SAT engine cores (strategy/engine_core.hpp) and the
+// solver with D's check propagator. A unit that declares them extern compiles only the
+// thin per-composition hosts around them (hybrid-plan's legged unit: 678 KB of code
+// against 411 KB, 13 % less compile time).
+#define HYBRID_DETAIL_ENGINES(D, EXTERN)                                                                               \
+    EXTERN template class hybrid::sat::solver<hybrid::strategy::check_propagator<D>>;                                  \
+    EXTERN template class hybrid::strategy::engine_core<D, false, false>;                                              \
+    EXTERN template class hybrid::strategy::engine_core<D, true, false>;                                               \
+    EXTERN template class hybrid::strategy::engine_core<D, false, true>;                                               \
+    EXTERN template class hybrid::strategy::engine_core<D, true, true>
+
+/// Declares that make_planner<D> (with every planner of D) and the engines its planners
+/// run are instantiated in another translation unit, by HYBRID_INSTANTIATE_PLANNERS(D).
 #define HYBRID_EXTERN_PLANNERS(D)                                                                                      \
+    HYBRID_DETAIL_ENGINES(D, extern);                                                                                  \
     extern template std::unique_ptr<::hybrid::any_planner<D>> hybrid::make_planner<D>(                                 \
         const D::instance&, const std::vector<::hybrid::strategy_choice>&)
-/// Instantiates make_planner<D>, with every planner of D, in this translation unit.
+/// Instantiates make_planner<D>, with every planner of D and their engines, in this
+/// translation unit.
 #define HYBRID_INSTANTIATE_PLANNERS(D)                                                                                 \
+    HYBRID_DETAIL_ENGINES(D, );                                                                                        \
     template std::unique_ptr<::hybrid::any_planner<D>> hybrid::make_planner<D>(                                        \
         const D::instance&, const std::vector<::hybrid::strategy_choice>&)
 HYBRID_GCC_FALSE_POSITIVES_ON

@@ -15,9 +15,11 @@
 #include "legged.hpp"
 #include "legged/domain.hpp"
 #include "legged/load.hpp"
+#include "legged/planners.hpp" // the planners' engines come compiled (hybrid_legged_planners)
 #include "manipulation.hpp"
 #include "manipulation/domain.hpp"
 #include "manipulation/load.hpp"
+#include "manipulation/planners.hpp"
 
 namespace hybrid_gen {
 

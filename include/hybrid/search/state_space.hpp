@@ -26,3 +26,10 @@ struct state_space {
 };
 
 } // namespace hybrid::search
+
+/// Declares that the state-space engine of D is instantiated in another translation
+/// unit, by HYBRID_INSTANTIATE_STATE_SPACE(D): as HYBRID_EXTERN_PLANNERS does for the
+/// SAT engines (dispatch.hpp).
+#define HYBRID_EXTERN_STATE_SPACE(D) extern template class hybrid::search::states::state_engine<D>
+/// Instantiates the state-space engine of D in this translation unit.
+#define HYBRID_INSTANTIATE_STATE_SPACE(D) template class hybrid::search::states::state_engine<D>
