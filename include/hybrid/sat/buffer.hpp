@@ -5,7 +5,7 @@
 // std::vector's push_back is the same operation, but whether the compiler inlines it
 // into assign, analyze and lit_redundant depends on how large their callers have grown: in the
 // same search with a different propagator, the out-of-line calls took 16 % of the run
-// time (ll-04 PRE ALL) against 6 %. A fast path this small is always inlined.
+// time (ll-04 PRE ALL) against 6 %. This append is small and forced inline.
 #include <algorithm>
 #include <cassert>
 #include <cstddef>
@@ -23,7 +23,9 @@ public:
     bool empty() const { return size_ == 0; }
     void clear() { size_ = 0; }
 
-    void push_back(T x) {
+    // Forced: GCC left even this body out of line in lit_redundant (10 % of rm-01's
+    // ALL without checks), the same whim as with std::vector.
+    [[gnu::always_inline]] void push_back(T x) {
         if (size_ == storage_.size()) grow();
         storage_[size_++] = x;
     }
