@@ -31,13 +31,7 @@ using namespace hybrid;
 namespace {
 
 template <class D> strategy::strategy_table table(const std::string& spec) {
-    strategy::strategy_table t;
-    for (const auto& c : parse_strategy_spec(spec, check_names<D>())) {
-        t.kinds.push_back(c.kind);
-        t.lookahead.push_back(c.lookahead);
-        if (c.kind == strategy_kind::replan) t.mode = c.mode;
-    }
-    return t;
+    return strategy::table_of(parse_strategy_spec(spec, check_names<D>()));
 }
 
 struct outcome {

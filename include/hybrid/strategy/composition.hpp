@@ -106,16 +106,7 @@ template <class D, class... P> struct composition {
     }();
 
     /// The composition as run-time data, for tools and for searches that read a table.
-    static strategy_table table() {
-        strategy_table t;
-        for (std::size_t k = 0; k < num_checks; ++k) {
-            t.kinds.push_back(choices[k].kind);
-            t.lookahead.push_back(choices[k].lookahead);
-            if (choices[k].kind == strategy_kind::replan) t.mode = choices[k].mode;
-            t.names.emplace_back(names[k]);
-        }
-        return t;
-    }
+    static strategy_table table() { return table_of(choices, names); }
 };
 
 } // namespace hybrid::strategy

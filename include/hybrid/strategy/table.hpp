@@ -1,7 +1,10 @@
 #pragma once
 // A composition described as data: the strategy of each check kind, for tools
 // that print, label and group planners (planner::strategies()).
+#include <cstddef>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "policies.hpp"
@@ -19,5 +22,18 @@ struct strategy_table {
         return false;
     }
 };
+
+/// The table of one strategy choice per check kind, each labelled by names[k] (no
+/// labels when names is empty).
+inline strategy_table table_of(std::span<const strategy_choice> choices, std::span<const std::string_view> names = {}) {
+    strategy_table t;
+    for (std::size_t k = 0; k < choices.size(); ++k) {
+        t.kinds.push_back(choices[k].kind);
+        t.lookahead.push_back(choices[k].lookahead);
+        if (choices[k].kind == strategy_kind::replan) t.mode = choices[k].mode;
+        if (!names.empty()) t.names.emplace_back(names[k]);
+    }
+    return t;
+}
 
 } // namespace hybrid::strategy
