@@ -138,8 +138,8 @@ template <class D> std::vector<std::string> check_names() {
 
 // What every planner of D runs: the SAT engine cores (strategy/engine_core.hpp) and the
 // solver with D's check propagator. A unit that declares them extern compiles only the
-// thin per-composition hosts around them (hybrid-plan's legged unit: 678 KB of code
-// against 411 KB, 13 % less compile time).
+// thin per-composition hosts around them (hybrid-plan's legged unit, with the state-space
+// engine extern too: 678 KB of code against 411 KB, 13 % less compile time).
 #define HYBRID_DETAIL_ENGINES(D, EXTERN)                                                                               \
     EXTERN template class hybrid::sat::solver<hybrid::strategy::check_propagator<D>>;                                  \
     EXTERN template class hybrid::strategy::engine_core<D, false, false>;                                              \
