@@ -16,21 +16,70 @@ add_library(hybrid_toy_planners STATIC support/toy_planners.cpp)
 target_link_libraries(hybrid_toy_planners PRIVATE hybrid_dev)
 target_compile_options(hybrid_toy_planners PRIVATE $<$<CONFIG:Release>:-O2>)
 
-# hybrid_add_test(NAME source...) — one executable, one ctest entry.
-function(hybrid_add_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE hybrid_dev hybrid_catch_main nlohmann_json::nlohmann_json
+# A test program: the Catch2 main, the library, and the example and toy domains' planners.
+function(hybrid_test_executable target)
+  add_executable(${target} ${ARGN})
+  target_link_libraries(${target} PRIVATE hybrid_dev hybrid_catch_main nlohmann_json::nlohmann_json
     hybrid_legged_planners hybrid_manipulation_planners hybrid_toy_planners)
-  target_compile_definitions(${name} PRIVATE
+  target_compile_definitions(${target} PRIVATE
     HYBRID_EXAMPLES_DIR="${HYBRID_EXAMPLES_DIR}"
     HYBRID_REFERENCE_DIR="${HYBRID_REFERENCE_DIR}"
     HYBRID_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     HYBRID_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tests)
-  add_test(NAME ${name} COMMAND ${name})
-  if(name IN_LIST hybrid_optimised_tests)
-    target_compile_options(${name} PRIVATE $<$<CONFIG:Release>:-O2>)
+  target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tests)
+endfunction()
+
+# hybrid_add_tests(GROUP source...) — the tests of one folder. Each source is one ctest
+# entry, GROUP_<source name>, that runs the test cases of that file (Catch2's file-name
+# tags, -#; hidden cases left out; a file with no test case fails, -w NoTests). The sources share one executable, GROUP_tests, built
+# as unity units: a folder's tests include the same headers and instantiate the same
+# templates, which one unit parses and compiles once (tests/strategy/: 60 s of CPU in
+# four units, 36 s in one). A test in hybrid_optimised_tests gets an executable of its own.
+# hybrid_test_target(VAR TEST) sets VAR to the executable of TEST, for the definitions and
+# dependencies a test needs.
+function(hybrid_add_tests group)
+  set(grouped)
+  foreach(source ${ARGN})
+    get_filename_component(file ${source} NAME_WE)
+    set(test ${group}_${file})
+    if(test IN_LIST hybrid_optimised_tests)
+      hybrid_test_executable(${test} ${source})
+      target_compile_options(${test} PRIVATE $<$<CONFIG:Release>:-O2>)
+      set(target ${test})
+    else()
+      list(APPEND grouped ${source})
+      set(target ${group}_tests)
+    endif()
+    add_test(NAME ${test} COMMAND ${target} "-#" -w NoTests "[#${file}]~[.]")
+    set_property(GLOBAL PROPERTY hybrid_test_target_${test} ${target})
+    set_property(GLOBAL PROPERTY hybrid_test_file_${test} ${file})
+  endforeach()
+  if(grouped)
+    hybrid_test_executable(${group}_tests ${grouped})
+    set_target_properties(${group}_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 8)
   endif()
+endfunction()
+
+# hybrid_add_test(NAME source) — a test of one file with an executable of its own.
+function(hybrid_add_test name source)
+  hybrid_test_executable(${name} ${source})
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+function(hybrid_test_target var test)
+  get_property(target GLOBAL PROPERTY hybrid_test_target_${test})
+  if(NOT target)
+    message(FATAL_ERROR "hybrid_test_target: no test ${test}")
+  endif()
+  set(${var} ${target} PARENT_SCOPE)
+endfunction()
+
+# hybrid_add_slow_test(TEST) — TEST's hidden [.slow] cases as TEST_slow, labelled slow.
+function(hybrid_add_slow_test test)
+  hybrid_test_target(target ${test})
+  get_property(file GLOBAL PROPERTY hybrid_test_file_${test})
+  add_test(NAME ${test}_slow COMMAND ${target} "-#" -w NoTests "[#${file}][slow]")
+  set_tests_properties(${test}_slow PROPERTIES LABELS slow)
 endfunction()
 
 file(GLOB hybrid_test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)

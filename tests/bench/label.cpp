@@ -6,6 +6,8 @@
 
 #include "legged/domain.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace label_test {
 using namespace hybrid;
 
 template <class... P> strategy::strategy_table table() { return planner<legged::domain, P...>::strategies(); }
@@ -35,3 +37,5 @@ TEST_CASE("the SPEC form names every check") {
                                     names) == "leg=repl-inc,bal=repl-inc");
     CHECK(bench::configuration_spec(table<Filter<legged::balance>>(), names) == "leg=none,bal=filt");
 }
+
+} // namespace label_test

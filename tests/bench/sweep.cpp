@@ -18,6 +18,8 @@
 #include "legged/domain.hpp"
 #include "legged/load.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace sweep_test {
 using namespace hybrid;
 namespace hana = boost::hana;
 
@@ -187,3 +189,5 @@ TEST_CASE("bad requests are refused with a message") {
     CHECK_THROWS_WITH(bench::record_from_json("{\"run\": 1}", "x.jsonl:3"),
                       Catch::Contains("x.jsonl:3") && Catch::Contains("instance"));
 }
+
+} // namespace sweep_test

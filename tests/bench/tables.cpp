@@ -13,6 +13,8 @@
 
 #include <hybrid_tools/bench/output.hpp>
 
+// A namespace per file: the folder's tests build as one unit.
+namespace tables_test {
 using namespace hybrid::bench;
 
 namespace {
@@ -109,3 +111,5 @@ TEST_CASE("plots: stopped runs apart from finished ones, a style per configurati
     CHECK(gp.find("stopped by a limit") != std::string::npos);
     std::filesystem::remove_all(dir);
 }
+
+} // namespace tables_test

@@ -7,6 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
+// A namespace per file: the folder's tests build as one unit.
+namespace tool_test {
 namespace {
 
 const std::string tool = std::string(HYBRID_BINARY_DIR) + "/tools/hybrid-bench";
@@ -110,3 +112,5 @@ TEST_CASE("hybrid-bench shares the tools' command line: --help, --version, named
     CHECK(jobs.find("--jobs expects a positive integer, not 'many'") != std::string::npos);
     std::filesystem::remove_all(dir);
 }
+
+} // namespace tool_test

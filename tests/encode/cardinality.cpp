@@ -9,6 +9,8 @@
 #include <hybrid/encode/cardinality.hpp>
 #include <hybrid/sat/solver.hpp>
 
+// A namespace per file: the folder's tests build as one unit.
+namespace cardinality_test {
 using namespace hybrid;
 using encode::clause_buffer;
 using sat::lit;
@@ -87,3 +89,5 @@ TEST_CASE("at_least_counter: every row defined exactly, rows grown in any order"
             }
         }
 }
+
+} // namespace cardinality_test

@@ -23,6 +23,8 @@
 #include "support/toy_planners.hpp"
 #include "tutorial/fetch.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace encoder_test {
 using namespace hybrid;
 using test_support::expected;
 using test_support::instance_files;
@@ -262,3 +264,5 @@ TEST_CASE("encoder: write_dimacs gives a CNF whose satisfiability MiniSat confir
         }
     }
 }
+
+} // namespace encoder_test

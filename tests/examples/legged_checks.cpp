@@ -6,6 +6,8 @@
 
 #include "truth_table.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace legged_checks_test {
 using legged::balanced;
 using legged::cell;
 using legged::leg_in_reach;
@@ -66,3 +68,5 @@ TEST_CASE("L_bal: collinear legs and too few legs never balance", "[examples][le
     CHECK_FALSE(balanced(std::vector<cell>{{0, 0}, {4, 4}}, {2, 2}));
     CHECK_FALSE(balanced(std::vector<cell>{}, {2, 2}));
 }
+
+} // namespace legged_checks_test

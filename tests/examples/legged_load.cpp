@@ -6,6 +6,8 @@
 
 #include "load_support.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace legged_load_test {
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
 using nlohmann::json;
@@ -18,7 +20,7 @@ std::string error(const json& j) {
 }
 } // namespace
 
-TEST_CASE("every shipped legged instance loads", "[examples][legged][load]") {
+TEST_CASE("legged loader: every shipped instance loads", "[examples][legged][load]") {
     const auto files = shipped_instance_files("legged");
     CHECK(files.size() >= 15);
     for (const auto& f : files) {
@@ -27,7 +29,7 @@ TEST_CASE("every shipped legged instance loads", "[examples][legged][load]") {
     }
 }
 
-TEST_CASE("the loaded fields", "[examples][legged][load]") {
+TEST_CASE("legged loader: the loaded fields", "[examples][legged][load]") {
     const auto in = legged::parse_instance(good(), "ll-03.json");
     CHECK(in.name == "ll-03");
     CHECK(in.width == 10);
@@ -45,7 +47,8 @@ TEST_CASE("the loaded fields", "[examples][legged][load]") {
     CHECK(in.cell_at(34) == legged::cell{3, 4});
 }
 
-TEST_CASE("optional fields: name defaults to the file stem, geometry to the defaults", "[examples][legged][load]") {
+TEST_CASE("legged loader: optional fields: name defaults to the file stem, geometry to the defaults",
+          "[examples][legged][load]") {
     json j = good();
     j.erase("name");
     CHECK(legged::parse_instance(j, "dir/some-name.json").name == "some-name");
@@ -60,7 +63,7 @@ TEST_CASE("optional fields: name defaults to the file stem, geometry to the defa
     CHECK(error(j) == "");
 }
 
-TEST_CASE("unknown and missing fields", "[examples][legged][load]") {
+TEST_CASE("legged loader: unknown and missing fields", "[examples][legged][load]") {
     json j = good();
     j["colour"] = "red";
     CHECK(error(j) == "ll-03.json: colour: unknown field");
@@ -75,7 +78,7 @@ TEST_CASE("unknown and missing fields", "[examples][legged][load]") {
     CHECK(error(json::array()) == "ll-03.json: (top level): expected an object, got array");
 }
 
-TEST_CASE("wrong types and non-integers", "[examples][legged][load]") {
+TEST_CASE("legged loader: wrong types and non-integers", "[examples][legged][load]") {
     json j = good();
     j["width"] = "10";
     CHECK(error(j) == "ll-03.json: width: expected an integer, got string");
@@ -123,7 +126,7 @@ TEST_CASE("wrong types and non-integers", "[examples][legged][load]") {
     CHECK(error(j) == "ll-03.json: width: integer 123456789012345 is out of range");
 }
 
-TEST_CASE("grid size and horizon", "[examples][legged][load]") {
+TEST_CASE("legged loader: grid size and horizon", "[examples][legged][load]") {
     json j = good();
     j["width"] = 0;
     CHECK(error(j) == "ll-03.json: width: 0 is not in [1, 1000]");
@@ -138,7 +141,7 @@ TEST_CASE("grid size and horizon", "[examples][legged][load]") {
     CHECK(error(j) == "");
 }
 
-TEST_CASE("cells outside the grid", "[examples][legged][load]") {
+TEST_CASE("legged loader: cells outside the grid", "[examples][legged][load]") {
     json j = good();
     j["legs"][1] = {10, 7};
     CHECK(error(j) == "ll-03.json: legs[1]: cell [10, 7] is outside the 10x10 grid");
@@ -153,7 +156,7 @@ TEST_CASE("cells outside the grid", "[examples][legged][load]") {
     CHECK(error(j) == "ll-03.json: blocked[14]: cell [3, 12] is outside the 10x10 grid");
 }
 
-TEST_CASE("legs: count, blocked cells, shared cells", "[examples][legged][load]") {
+TEST_CASE("legged loader: legs: count, blocked cells, shared cells", "[examples][legged][load]") {
     json j = good();
     j["legs"].erase(3);
     CHECK(error(j) == "ll-03.json: legs: expected 4 elements, got 3");
@@ -168,7 +171,7 @@ TEST_CASE("legs: count, blocked cells, shared cells", "[examples][legged][load]"
     CHECK(error(j) == "ll-03.json: legs[3]: cell [2, 9] already holds legs[0]");
 }
 
-TEST_CASE("an initial state failing a check", "[examples][legged][load]") {
+TEST_CASE("legged loader: an initial state failing a check", "[examples][legged][load]") {
     json j = good();
     j["legs"][1] = {5, 7}; // dx = 3, dy = 1 from the CM: out of reach
     CHECK(error(j) ==
@@ -182,7 +185,7 @@ TEST_CASE("an initial state failing a check", "[examples][legged][load]") {
     CHECK_THAT(error(j), StartsWith("ll-03.json: legs[1]: initial state fails L_leg"));
 }
 
-TEST_CASE("files: invalid JSON and missing files name the file", "[examples][legged][load]") {
+TEST_CASE("legged loader: files: invalid JSON and missing files name the file", "[examples][legged][load]") {
     const temp_file bad("hybrid-legged-bad.json", "{\"domain\": \"legged\",\n \"width\": 10,,\n}");
     try {
         legged::load_instance(bad.path);
@@ -197,3 +200,5 @@ TEST_CASE("files: invalid JSON and missing files name the file", "[examples][leg
     const temp_file wrong("hybrid-legged-wrong.json", "{\"domain\": \"legged\"}");
     CHECK_THROWS_WITH(legged::load_instance(wrong.path), wrong.path + ": width: missing required field");
 }
+
+} // namespace legged_load_test

@@ -12,6 +12,8 @@
 #include "legged/load.hpp"
 #include "support/expected_plans.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace legged_plans_test {
 using namespace hybrid;
 using test_support::expected;
 using test_support::instance_file;
@@ -85,3 +87,5 @@ TEST_CASE("legged: the incremental horizon is the smallest makespan") {
 TEST_CASE("legged: the slack instances with INT") {
     for (const auto& f : test_support::instance_files(instance_file("legged/slack"), "legged")) check_all(f, "all=int");
 }
+
+} // namespace legged_plans_test

@@ -7,6 +7,8 @@
 #include "truth_table.hpp"
 #include "manipulation/load.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace manipulation_checks_test {
 using manipulation::cell;
 
 namespace {
@@ -104,3 +106,5 @@ TEST_CASE("L_pay and L_rob on hand-made cases", "[examples][manipulation]") {
     in.robots[0].shoulder = Eigen::Vector3d(-1.0, 0.5, 0.35);
     CHECK_FALSE(manipulation::robots_clear(in, {10, 5}, {9, 0}));
 }
+
+} // namespace manipulation_checks_test

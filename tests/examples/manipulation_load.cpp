@@ -6,6 +6,8 @@
 
 #include "load_support.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace manipulation_load_test {
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
 using nlohmann::json;
@@ -19,7 +21,7 @@ std::string error(const json& j) {
 }
 } // namespace
 
-TEST_CASE("every shipped manipulation instance loads", "[examples][manipulation][load]") {
+TEST_CASE("manipulation loader: every shipped instance loads", "[examples][manipulation][load]") {
     const auto files = shipped_instance_files("manipulation");
     CHECK(files.size() >= 13);
     for (const auto& f : files) {
@@ -28,7 +30,7 @@ TEST_CASE("every shipped manipulation instance loads", "[examples][manipulation]
     }
 }
 
-TEST_CASE("the loaded fields", "[examples][manipulation][load]") {
+TEST_CASE("manipulation loader: the loaded fields", "[examples][manipulation][load]") {
     const auto in = manipulation::parse_instance(good(), "rm-01.json");
     CHECK(in.name == "rm-01");
     CHECK(in.width == 11);
@@ -46,7 +48,7 @@ TEST_CASE("the loaded fields", "[examples][manipulation][load]") {
     CHECK(in.geo.upper_arm == 0.8);
 }
 
-TEST_CASE("optional fields", "[examples][manipulation][load]") {
+TEST_CASE("manipulation loader: optional fields", "[examples][manipulation][load]") {
     json j = good();
     j.erase("name");
     CHECK(manipulation::parse_instance(j, "a/b/rm-x.json").name == "rm-x");
@@ -60,7 +62,7 @@ TEST_CASE("optional fields", "[examples][manipulation][load]") {
     CHECK(error(j) == "");
 }
 
-TEST_CASE("unknown and missing fields", "[examples][manipulation][load]") {
+TEST_CASE("manipulation loader: unknown and missing fields", "[examples][manipulation][load]") {
     json j = good();
     j["legs"] = json::array();
     CHECK(error(j) == "rm-01.json: legs: unknown field");
@@ -89,7 +91,7 @@ TEST_CASE("unknown and missing fields", "[examples][manipulation][load]") {
     CHECK(error(j) == "rm-01.json: geometry.wrist: unknown field");
 }
 
-TEST_CASE("wrong types and values", "[examples][manipulation][load]") {
+TEST_CASE("manipulation loader: wrong types and values", "[examples][manipulation][load]") {
     json j = good();
     j["height"] = 11.5;
     CHECK(error(j) == "rm-01.json: height: expected an integer, got non-integer number 11.5");
@@ -125,7 +127,7 @@ TEST_CASE("wrong types and values", "[examples][manipulation][load]") {
     CHECK_THAT(error(j), StartsWith("rm-01.json: rods"));
 }
 
-TEST_CASE("robots: count, cells", "[examples][manipulation][load]") {
+TEST_CASE("manipulation loader: robots: count, cells", "[examples][manipulation][load]") {
     json j = good();
     j["robots"].push_back(j["robots"][0]);
     CHECK(error(j) == "rm-01.json: robots: expected 2 elements, got 3");
@@ -147,7 +149,7 @@ TEST_CASE("robots: count, cells", "[examples][manipulation][load]") {
     CHECK(error(j) == "");
 }
 
-TEST_CASE("rods: cells, neighbours, overlap, goal", "[examples][manipulation][load]") {
+TEST_CASE("manipulation loader: rods: cells, neighbours, overlap, goal", "[examples][manipulation][load]") {
     json j = good();
     j["rods"][0]["cells"] = {{10, 9}, {10, 10}};
     j["rods"][0]["goal"] = {{9, 9}, {9, 10}};
@@ -190,7 +192,7 @@ TEST_CASE("rods: cells, neighbours, overlap, goal", "[examples][manipulation][lo
     CHECK(error(j) == "");
 }
 
-TEST_CASE("an initial state failing a check", "[examples][manipulation][load]") {
+TEST_CASE("manipulation loader: an initial state failing a check", "[examples][manipulation][load]") {
     json j = good();
     j["robots"][0]["shoulder"] = {-5.0, 0.5, 0.35};
     CHECK(error(j) == "rm-01.json: robots[0].ee: initial state fails L_rob: cell [5, 8] is out of the arm's reach");
@@ -216,7 +218,8 @@ TEST_CASE("an initial state failing a check", "[examples][manipulation][load]") 
     CHECK(error(j) == "rm-01.json: rods[0].cells: initial state fails L_pay: the rod collides with obstacles[3]");
 }
 
-TEST_CASE("files: invalid JSON and missing files name the file", "[examples][manipulation][load]") {
+TEST_CASE("manipulation loader: files: invalid JSON and missing files name the file",
+          "[examples][manipulation][load]") {
     const temp_file bad("hybrid-manipulation-bad.json", "{\"domain\": \"manipulation\"\n\n  \"width\": 11}");
     try {
         manipulation::load_instance(bad.path);
@@ -228,3 +231,5 @@ TEST_CASE("files: invalid JSON and missing files name the file", "[examples][man
     CHECK_THROWS_WITH(manipulation::load_instance("/nonexistent/rm-99.json"),
                       "/nonexistent/rm-99.json: cannot open file");
 }
+
+} // namespace manipulation_load_test

@@ -12,6 +12,8 @@
 #include "manipulation/load.hpp"
 #include "support/expected_plans.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace manipulation_plans_test {
 using namespace hybrid;
 using test_support::expected;
 using test_support::instance_file;
@@ -66,3 +68,5 @@ TEST_CASE("manipulation: the slack instances with INT") {
     for (const auto& f : test_support::instance_files(instance_file("manipulation/slack"), "manipulation"))
         check_all(f, "all=int");
 }
+
+} // namespace manipulation_plans_test

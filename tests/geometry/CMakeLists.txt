@@ -1,3 +1,1 @@
-hybrid_add_test(geometry_segment_distance segment_distance.cpp)
-hybrid_add_test(geometry_two_link_ik two_link_ik.cpp)
-hybrid_add_test(geometry_support_polygon support_polygon.cpp)
+hybrid_add_tests(geometry segment_distance.cpp two_link_ik.cpp support_polygon.cpp)

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+// A namespace per file: the folder's tests build as one unit.
+namespace segment_distance_test {
 using hybrid::geometry::capsule;
 using hybrid::geometry::capsule_distance;
 using hybrid::geometry::capsules_intersect;
@@ -84,3 +86,5 @@ TEST_CASE("capsules", "[geometry][segment_distance]") {
     CHECK(capsules_intersect(x, capsule{V(0, 1, 0), V(1, 1, 0), 0.8}));  // overlapping
     CHECK(capsule_distance(x, capsule{V(0, 1, 0), V(1, 1, 0), 0.8}) < 0.0);
 }
+
+} // namespace segment_distance_test

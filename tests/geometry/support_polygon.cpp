@@ -5,6 +5,8 @@
 #include <algorithm>
 #include <vector>
 
+// A namespace per file: the folder's tests build as one unit.
+namespace support_polygon_test {
 using hybrid::geometry::strictly_inside_support;
 using P = std::array<double, 2>;
 
@@ -86,3 +88,5 @@ TEST_CASE("support_hull: the corners of the hull, once each, an interior point l
     CHECK(support_hull(std::vector<P>{{0, 0}, {2, 0}, {0, 2}}).size() == 3);
     CHECK_THROWS_AS(support_hull(std::vector<P>(17, P{0, 0})), hybrid::usage_error);
 }
+
+} // namespace support_polygon_test

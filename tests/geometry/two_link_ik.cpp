@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 
+// A namespace per file: the folder's tests build as one unit.
+namespace two_link_ik_test {
 using hybrid::geometry::elbow_up;
 using V = Eigen::Vector3d;
 
@@ -69,3 +71,5 @@ TEST_CASE("a vertical shoulder-target line is unreachable", "[geometry][two_link
     CHECK_FALSE(elbow_up(V(0, 0, 0), V(0, 0, 1), 0.8, 0.8));
     CHECK(elbow_up(V(0, 0, 1), V(1e-3, 0, 0), 0.8, 0.8));
 }
+
+} // namespace two_link_ik_test

@@ -1,4 +1,1 @@
-hybrid_add_test(model_lower lower.cpp)
-hybrid_add_test(model_simulate simulate.cpp)
-hybrid_add_test(model_validate validate.cpp)
-hybrid_add_test(model_explore explore.cpp)
+hybrid_add_tests(model lower.cpp simulate.cpp validate.cpp explore.cpp)

@@ -7,6 +7,8 @@
 #include "support/toy_domain.hpp"
 #include "tutorial/fetch.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace explore_test {
 using namespace hybrid::model;
 
 namespace {
@@ -99,3 +101,5 @@ TEST_CASE("explore: plan counts of the tutorial domain") {
     CHECK(count_plans(g, 3) == 0); // grasp, reach, release at least, then the cup is one cell short
     CHECK(count_plans(g, 4) > 0);
 }
+
+} // namespace explore_test

@@ -7,6 +7,8 @@
 #include "support/toy_domain.hpp"
 #include "tutorial/fetch.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace lower_test {
 using hybrid::model::lower;
 
 namespace {
@@ -142,3 +144,5 @@ TEST_CASE("range errors name the fluent") {
     CHECK_THROWS_WITH(lower<value_out_of_range>(in), "fluent at: value 7 is outside its value set (size 3)");
     CHECK_THROWS_WITH(lower<argument_out_of_range>(in), "fluent on: argument 0 = 5 is outside its object set (size 3)");
 }
+
+} // namespace lower_test

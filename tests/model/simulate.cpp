@@ -5,6 +5,8 @@
 #include "support/plan_text.hpp"
 #include "support/toy_domain.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace simulate_test {
 using hybrid::model::simulator;
 using hybrid::model::state;
 
@@ -97,3 +99,5 @@ TEST_CASE("simulate: a whole plan's history") {
           std::optional<std::string>(std::string("step 1: a precondition or step rule fails: !toggle(1) | at()=1")));
     CHECK(f.sim.run(test_support::plan_of(f.g, "toggle(0)"), h) == "the goal does not hold in the final state");
 }
+
+} // namespace simulate_test

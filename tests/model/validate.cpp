@@ -10,6 +10,8 @@
 #include "support/toy_domain.hpp"
 #include "tutorial/fetch.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace validate_test {
 using hybrid::model::validate;
 
 namespace {
@@ -132,3 +134,5 @@ TEST_CASE("explain_plan: the history state by state, with the validator's verdic
           validate<toy::domain>(in, g, hybrid::plan{{{0}, {999999}}}));
     CHECK_THAT(bad.str(), Catch::Contains("step 1: (action id 999999 does not exist"));
 }
+
+} // namespace validate_test

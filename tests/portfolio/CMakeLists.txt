@@ -1,1 +1,1 @@
-hybrid_add_test(portfolio_race race.cpp)
+hybrid_add_tests(portfolio race.cpp)

@@ -14,6 +14,8 @@
 
 #include "tutorial/fetch.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace race_test {
 namespace {
 
 using clock_type = std::chrono::steady_clock;
@@ -134,3 +136,5 @@ TEST_CASE("portfolio: on a planner, the answers of the single configuration, and
         }
     }
 }
+
+} // namespace race_test

@@ -9,6 +9,8 @@
 
 #include "reliability/faulty_domain.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace check_faults_test {
 namespace {
 
 faulty::instance with(faulty::fault f, double sleep_seconds = 0) {
@@ -69,3 +71,5 @@ TEST_CASE("a slow check: the time limit holds to within one call of the check", 
         });
     }
 }
+
+} // namespace check_faults_test

@@ -17,6 +17,8 @@
 
 #include "support/data.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace cli_limits_test {
 namespace {
 
 using test_support::instance_file;
@@ -164,3 +166,5 @@ TEST_CASE("hybrid-plan: a failing run leaves no partial --dimacs or --render fil
     std::filesystem::remove(big);
     std::filesystem::remove(cnf + ".tmp");
 }
+
+} // namespace cli_limits_test

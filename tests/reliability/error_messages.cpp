@@ -7,6 +7,8 @@
 
 #include "support/toy_planners.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace error_messages_test {
 namespace {
 const std::vector<std::string> checks{"leg", "bal"};
 }
@@ -45,3 +47,5 @@ TEST_CASE("with_planner refuses a choice list of the wrong length", "[reliabilit
         hybrid::with_planner<toy::domain>({hybrid::strategy_choice{}}, []<class P>(P*) {}), hybrid::usage_error,
         Catch::Matchers::Message("with_planner: one strategy choice per check of the domain is needed"));
 }
+
+} // namespace error_messages_test

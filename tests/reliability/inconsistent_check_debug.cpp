@@ -8,6 +8,8 @@
 
 #include "reliability/faulty_domain.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace inconsistent_check_debug_test {
 TEST_CASE("debug builds: a check with two answers for one input is a check_error", "[reliability][faults]") {
     faulty::instance in;
     in.behaviour = faulty::fault::flips;
@@ -34,3 +36,5 @@ TEST_CASE("debug builds: a consistent check passes the recomputation", "[reliabi
         CHECK(r.stats.plans > 0);
     });
 }
+
+} // namespace inconsistent_check_debug_test

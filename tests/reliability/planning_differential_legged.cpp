@@ -7,6 +7,8 @@
 
 #include "reliability/planning_differential.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace planning_differential_legged_test {
 TEST_CASE("legged: all 64 strategy specs give the enumerated plans on random tiny instances", "[reliability][plan]") {
     reliability::every_spec_agrees_with_enumeration<legged::domain>(
         7, 4,
@@ -27,3 +29,5 @@ TEST_CASE("legged: all 64 strategy specs give the enumerated plans on random tin
         },
         legged::parse_instance);
 }
+
+} // namespace planning_differential_legged_test

@@ -6,6 +6,8 @@
 
 #include "reliability/planning_differential.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace planning_differential_manipulation_test {
 TEST_CASE("manipulation: all 64 strategy specs give the enumerated plans on random tiny instances",
           "[reliability][plan]") {
     using reliability::random_cell;
@@ -38,3 +40,5 @@ TEST_CASE("manipulation: all 64 strategy specs give the enumerated plans on rand
         },
         manipulation::parse_instance);
 }
+
+} // namespace planning_differential_manipulation_test

@@ -9,6 +9,8 @@
 #include "support/every_strategy.hpp"
 #include "support/random_domain.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace random_problems_test {
 namespace {
 
 struct tally {
@@ -60,3 +62,5 @@ TEST_CASE("random ground problems, more seeds", "[.slow]") {
     const tally t = run_seeds(1000, 3000);
     CHECK(t.instances >= 1500);
 }
+
+} // namespace random_problems_test

@@ -14,6 +14,8 @@
 
 #include "sat/internals.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace solver_differential_test {
 using namespace sat_test;
 
 namespace {
@@ -115,3 +117,5 @@ TEST_CASE("incremental solves under assumptions agree with an exhaustive check a
     CHECK(unsat > 200);
     CHECK(cores > 20);
 }
+
+} // namespace solver_differential_test

@@ -1,10 +1,12 @@
-# One executable per component, mirroring include/hybrid/sat/.
-foreach(component propagate analyze heap restart reduce dimacs assumptions search enumerate propagator)
-  hybrid_add_test(sat_${component} ${component}.cpp)
-endforeach()
-
+# One test file per component, mirroring include/hybrid/sat/.
+set(sat_tests propagate.cpp analyze.cpp heap.cpp restart.cpp reduce.cpp dimacs.cpp assumptions.cpp
+  search.cpp enumerate.cpp propagator.cpp)
 if(TARGET hybrid-sat)
-  hybrid_add_test(sat_tool tool.cpp)
-  target_compile_definitions(sat_tool PRIVATE HYBRID_SAT_TOOL="$<TARGET_FILE:hybrid-sat>")
-  add_dependencies(sat_tool hybrid-sat)
+  list(APPEND sat_tests tool.cpp)
+endif()
+hybrid_add_tests(sat ${sat_tests})
+if(TARGET hybrid-sat)
+  hybrid_test_target(tool sat_tool)
+  target_compile_definitions(${tool} PRIVATE HYBRID_SAT_TOOL="$<TARGET_FILE:hybrid-sat>")
+  add_dependencies(${tool} hybrid-sat)
 endif()

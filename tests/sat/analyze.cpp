@@ -4,6 +4,8 @@
 
 #include "sat/internals.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace analyze_test {
 using namespace sat_test;
 
 TEST_CASE("first UIP: the learnt clause cuts at the dominator closest to the conflict", "[sat][analyze]") {
@@ -77,3 +79,5 @@ TEST_CASE("a decision literal is never minimised away", "[sat][analyze]") {
     CHECK(level == 2);
     CHECK(lbd == 3);
 }
+
+} // namespace analyze_test

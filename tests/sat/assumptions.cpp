@@ -4,6 +4,8 @@
 
 #include "sat/internals.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace assumptions_test {
 using namespace sat_test;
 
 TEST_CASE("a simple failed assumption set", "[sat][assumptions]") {
@@ -59,3 +61,5 @@ TEST_CASE("random formulas under random assumptions", "[sat][assumptions]") {
     }
     CHECK(failed_sets > 200);
 }
+
+} // namespace assumptions_test

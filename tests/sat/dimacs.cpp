@@ -5,6 +5,8 @@
 
 #include "sat/internals.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace dimacs_test {
 using namespace sat_test;
 
 namespace {
@@ -78,3 +80,5 @@ TEST_CASE("random bytes never crash the reader", "[sat][dimacs]") {
         }
     }
 }
+
+} // namespace dimacs_test

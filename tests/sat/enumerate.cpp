@@ -3,6 +3,8 @@
 
 #include "sat/internals.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace enumerate_test {
 using namespace sat_test;
 
 TEST_CASE("model counts equal brute force, with and without projection", "[sat][enumerate]") {
@@ -74,3 +76,5 @@ TEST_CASE("enumeration under assumptions", "[sat][enumerate]") {
         CHECK(count == brute_force_count(with, n, 0b111100));
     }
 }
+
+} // namespace enumerate_test

@@ -4,6 +4,8 @@
 #include <hybrid/sat/heap.hpp>
 #include <random>
 
+// A namespace per file: the folder's tests build as one unit.
+namespace heap_test {
 using namespace hybrid::sat;
 
 TEST_CASE("the heap pops variables by decreasing activity and follows increases", "[sat][heap]") {
@@ -40,3 +42,5 @@ TEST_CASE("the heap pops variables by decreasing activity and follows increases"
         REQUIRE(heap.empty());
     }
 }
+
+} // namespace heap_test

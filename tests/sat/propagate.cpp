@@ -5,6 +5,8 @@
 
 #include "sat/internals.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace propagate_test {
 using namespace sat_test;
 
 namespace {
@@ -119,3 +121,5 @@ TEST_CASE("watched propagation agrees with naive propagation", "[sat][propagate]
         }
     }
 }
+
+} // namespace propagate_test

@@ -8,6 +8,8 @@
 
 #include "sat/internals.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace propagator_test {
 using namespace sat_test;
 
 namespace {
@@ -244,3 +246,5 @@ TEST_CASE("a propagator with no callbacks runs the very same search as none", "[
         CHECK(hooked.stats().propagations == plain.stats().propagations);
     }
 }
+
+} // namespace propagator_test

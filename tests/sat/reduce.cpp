@@ -4,6 +4,8 @@
 
 #include "sat/internals.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace reduce_test {
 using namespace sat_test;
 
 TEST_CASE("reduce keeps core clauses and reasons, halves the local tier", "[sat][reduce]") {
@@ -63,3 +65,5 @@ TEST_CASE("frequent reductions keep the search correct", "[sat][reduce]") {
         if (a.stats().conflicts > 100) CHECK(a.stats().reductions > 0);
     }
 }
+
+} // namespace reduce_test

@@ -3,6 +3,8 @@
 
 #include "sat/internals.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace restart_test {
 using namespace sat_test;
 
 TEST_CASE("the Luby sequence", "[sat][restart]") {
@@ -33,3 +35,5 @@ TEST_CASE("luby restarts follow the schedule; glucose restarts happen", "[sat][r
         if (s.stats().conflicts > 500) CHECK(s.stats().restarts > 0);
     }
 }
+
+} // namespace restart_test

@@ -10,6 +10,8 @@
 
 #include "sat/internals.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace search_test {
 using namespace sat_test;
 
 TEST_CASE("the CNF corpus gives the expected answers", "[sat][search]") {
@@ -142,3 +144,5 @@ TEST_CASE("limits stop the search with unknown, and the solver stays usable", "[
         CHECK(s.solve() == result::unknown);
     }
 }
+
+} // namespace search_test

@@ -7,6 +7,8 @@
 #include <sstream>
 #include <sys/wait.h>
 
+// A namespace per file: the folder's tests build as one unit.
+namespace tool_test {
 namespace {
 struct run_result {
     int exit_code;
@@ -94,3 +96,5 @@ TEST_CASE("hybrid-sat shares the tools' command line: --help, --version, named m
     CHECK(two.exit_code == 1);
     CHECK(two.err.find("more than one input file") != std::string::npos);
 }
+
+} // namespace tool_test

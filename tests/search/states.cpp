@@ -26,6 +26,8 @@
 #include "support/planning.hpp"
 #include "support/toy_planners.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace states_test {
 using namespace hybrid;
 
 namespace {
@@ -251,3 +253,5 @@ TEST_CASE("search/states: a planner with the state-space search template") {
     CHECK(b.stats.checks[1].strategy == "int");
     CHECK(b.stats.states > 0);
 }
+
+} // namespace states_test

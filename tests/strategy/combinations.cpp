@@ -15,6 +15,8 @@
 #include "support/toy_planners.hpp"
 #include "tutorial/fetch.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace combinations_test {
 using test_support::check_all_combinations;
 using test_support::expected;
 
@@ -77,3 +79,5 @@ TEST_CASE("every combination on the tiny manipulation instances") {
         CHECK(candidates == expected(f).at("candidates").get<std::uint64_t>());
     }
 }
+
+} // namespace combinations_test

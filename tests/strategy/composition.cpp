@@ -7,6 +7,8 @@
 #include "support/planning.hpp"
 #include "support/toy_planners.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace composition_test {
 using namespace hybrid;
 
 namespace {
@@ -107,3 +109,5 @@ TEST_CASE("a failing initial state is reported and nothing is searched") {
     // Unchecked, the same initial state is no obstacle.
     CHECK(planner<toy::domain>(in).solve().stats.plans == 1);
 }
+
+} // namespace composition_test

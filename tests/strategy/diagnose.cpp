@@ -8,6 +8,8 @@
 #include "support/toy_domain.hpp"
 #include "tutorial/fetch.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace diagnose_test {
 namespace {
 template <class D> int smallest_by_bfs(const typename D::instance& in, int bound) {
     const auto g = hybrid::model::lower<D>(in);
@@ -81,3 +83,5 @@ TEST_CASE("diagnose: the smallest makespan with a feasible plan, against breadth
     REQUIRE(r.smallest_makespan);
     CHECK(*r.smallest_makespan == smallest_by_bfs<fetch::domain>(in, 9));
 }
+
+} // namespace diagnose_test

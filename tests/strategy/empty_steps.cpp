@@ -8,6 +8,8 @@
 #include "support/every_strategy.hpp"
 #include "tutorial/fetch.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace empty_steps_test {
 namespace {
 
 /// The tutorial domain with at most one action per step, and no lower bound.
@@ -98,3 +100,5 @@ TEST_CASE("empty steps: every strategy against breadth-first search, with and wi
         }
     }
 }
+
+} // namespace empty_steps_test

@@ -13,6 +13,8 @@
 #include "support/planning.hpp"
 #include "support/toy_planners.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace engine_test {
 using namespace hybrid;
 using test_support::instance_file;
 using test_support::reference_file;
@@ -129,3 +131,5 @@ TEST_CASE("Pre on an input space too large is refused with usage_error") {
     CHECK_THROWS_AS(run_spec<legged::domain>(in, "all=pre", {}), usage_error);
     CHECK_NOTHROW(run_spec<legged::domain>(in, "leg=pre,bal=int", {}));
 }
+
+} // namespace engine_test

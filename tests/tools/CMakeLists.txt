@@ -1,20 +1,23 @@
-# The shared command-line layer of the tools (hybrid_tools/cli/).
-hybrid_add_test(tools_cli cli.cpp)
-target_link_libraries(tools_cli PRIVATE hybrid::tools)
-
-# Tests of the command-line tools, run as the user runs them: the built binary.
+# The shared command-line layer of the tools (hybrid_tools/cli/), and the command-line
+# tools run as the user runs them: the built binary.
+set(tools_tests cli.cpp)
 if(TARGET hybrid-plan)
-  foreach(part errors dump_check output dimacs)
-    hybrid_add_test(tools_hybrid_plan_${part} hybrid_plan_${part}.cpp)
-    target_compile_definitions(tools_hybrid_plan_${part} PRIVATE HYBRID_PLAN_TOOL="$<TARGET_FILE:hybrid-plan>")
-    add_dependencies(tools_hybrid_plan_${part} hybrid-plan)
-  endforeach()
-  find_program(HYBRID_MINISAT minisat REQUIRED)
-  target_compile_definitions(tools_hybrid_plan_dimacs PRIVATE HYBRID_MINISAT="${HYBRID_MINISAT}")
+  list(APPEND tools_tests hybrid_plan_errors.cpp hybrid_plan_dump_check.cpp hybrid_plan_output.cpp
+    hybrid_plan_dimacs.cpp)
 endif()
 if(TARGET hybrid-gen)
-  hybrid_add_test(tools_hybrid_gen hybrid_gen.cpp)
-  target_include_directories(tools_hybrid_gen PRIVATE ${PROJECT_SOURCE_DIR}/tools)
-  target_compile_definitions(tools_hybrid_gen PRIVATE HYBRID_GEN_TOOL="$<TARGET_FILE:hybrid-gen>")
-  add_dependencies(tools_hybrid_gen hybrid-gen)
+  list(APPEND tools_tests hybrid_gen.cpp)
+endif()
+hybrid_add_tests(tools ${tools_tests})
+target_link_libraries(tools_tests PRIVATE hybrid::tools)
+target_include_directories(tools_tests PRIVATE ${PROJECT_SOURCE_DIR}/tools)
+if(TARGET hybrid-plan)
+  find_program(HYBRID_MINISAT minisat REQUIRED)
+  target_compile_definitions(tools_tests PRIVATE HYBRID_PLAN_TOOL="$<TARGET_FILE:hybrid-plan>"
+    HYBRID_MINISAT="${HYBRID_MINISAT}")
+  add_dependencies(tools_tests hybrid-plan)
+endif()
+if(TARGET hybrid-gen)
+  target_compile_definitions(tools_tests PRIVATE HYBRID_GEN_TOOL="$<TARGET_FILE:hybrid-gen>")
+  add_dependencies(tools_tests hybrid-gen)
 endif()

@@ -11,6 +11,8 @@
 #include <hybrid_tools/cli/command_line.hpp>
 #include <hybrid_tools/cli/errors.hpp>
 
+// A namespace per file: the folder's tests build as one unit.
+namespace cli_test {
 using namespace hybrid::cli;
 
 namespace {
@@ -123,3 +125,5 @@ TEST_CASE("each kind of failure has one exit code and one message", "[tools][cli
     CHECK(exit_code_of([]() -> int { throw finished{0}; }, err) == 0);
     CHECK(err.empty());
 }
+
+} // namespace cli_test

@@ -19,6 +19,8 @@
 
 #include "hybrid-gen/generate.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace hybrid_gen_test {
 using namespace hybrid_gen;
 
 namespace {
@@ -214,3 +216,5 @@ TEST_CASE("hybrid-gen: the command line", "[tools][hybrid-gen]") {
     check_usage_error("--domain legged --size 3", "unknown option '--size'");
     check_usage_error("--domain legged --width", "--width needs a value");
 }
+
+} // namespace hybrid_gen_test

@@ -10,6 +10,8 @@
 
 #include "run_tool.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace hybrid_plan_dimacs_test {
 using namespace tool_test;
 
 namespace {
@@ -55,3 +57,5 @@ TEST_CASE("hybrid-plan --dimacs writes the CNF at the makespan, Pre's constraint
     }
     CHECK(verdicts == std::set<int>{10, 20}); // both answers were put to the test
 }
+
+} // namespace hybrid_plan_dimacs_test

@@ -6,6 +6,8 @@
 
 #include "run_tool.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace hybrid_plan_dump_check_test {
 using namespace tool_test;
 
 namespace {
@@ -41,3 +43,5 @@ TEST_CASE("hybrid-plan --dump-check prints the reference tables", "[tools][hybri
         CHECK(r.out.size() == expected.size());
     }
 }
+
+} // namespace hybrid_plan_dump_check_test

@@ -4,6 +4,8 @@
 
 #include "run_tool.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace hybrid_plan_errors_test {
 using namespace tool_test;
 
 namespace {
@@ -114,3 +116,5 @@ TEST_CASE("hybrid-plan names the file and the field of a bad instance", "[tools]
     check_refused("--instance /nonexistent.json --strategy all=int --mode first",
                   "/nonexistent.json: cannot open file");
 }
+
+} // namespace hybrid_plan_errors_test

@@ -8,6 +8,8 @@
 
 #include "run_tool.hpp"
 
+// A namespace per file: the folder's tests build as one unit.
+namespace hybrid_plan_output_test {
 using namespace tool_test;
 using nlohmann::json;
 
@@ -177,3 +179,5 @@ TEST_CASE("hybrid-plan --progress reports on stderr, stdout stays one JSON objec
     CHECK_THAT(r.err,
                Catch::StartsWith("progress: ") && Catch::Contains(" plans, ") && Catch::Contains(" conflicts, "));
 }
+
+} // namespace hybrid_plan_output_test
