@@ -5,6 +5,7 @@
 // DIMACS export agrees with MiniSat.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -37,12 +38,15 @@ struct enumeration {
     std::vector<std::string> invalid; ///< plans the simulator rejects
 };
 
-template <class D> enumeration enumerate_candidates(const typename D::instance& in, int n) {
+/// Candidates with and without the reachability units (bounds: of the same ground problem).
+template <class D>
+enumeration enumerate_candidates(const typename D::instance& in, int n,
+                                 const encode::reachability_units* bounds = nullptr) {
     auto g = model::lower<D>(in);
     enumeration out;
     {
         sat::solver<> s;
-        encode::encoder enc(g);
+        encode::encoder enc(g, bounds);
         enc.add_goal(s, n);
         std::vector<sat::var> actions;
         for (int t = 0; t < n; ++t)
@@ -50,7 +54,7 @@ template <class D> enumeration enumerate_candidates(const typename D::instance& 
         out.models = s.count_models(actions);
     }
     sat::solver<> s;
-    encode::encoder enc(g);
+    encode::encoder enc(g, bounds);
     enc.add_goal(s, n);
     while (s.solve() == sat::result::sat) {
         auto p = enc.extract([&](sat::var v) { return s.model_value(v) == sat::lbool::true_; }, n);
@@ -63,12 +67,43 @@ template <class D> enumeration enumerate_candidates(const typename D::instance& 
 
 template <class D> void check_candidates(const typename D::instance& in, int n, std::uint64_t reference) {
     auto g = model::lower<D>(in);
-    auto e = enumerate_candidates<D>(in, n);
-    CHECK(e.models == reference);
     CHECK(model::count_plans(g, n) == reference);
-    CHECK(e.plans.size() == reference);
-    CHECK(std::set<std::string>(e.plans.begin(), e.plans.end()).size() == e.plans.size());
-    CHECK(e.invalid.empty());
+    const encode::reachability_units units(g);
+    std::vector<std::string> plans[2];
+    for (int with_units = 0; with_units < 2; ++with_units) {
+        CAPTURE(with_units);
+        auto e = enumerate_candidates<D>(in, n, with_units ? &units : nullptr);
+        CHECK(e.models == reference);
+        CHECK(e.plans.size() == reference);
+        CHECK(std::set<std::string>(e.plans.begin(), e.plans.end()).size() == e.plans.size());
+        CHECK(e.invalid.empty());
+        plans[with_units] = e.plans;
+        std::sort(plans[with_units].begin(), plans[with_units].end());
+    }
+    CHECK(plans[0] == plans[1]); // implied clauses: the same candidates
+}
+
+/// Every fact the units rule out on S_t is false in S_t of every plan of makespan n,
+/// by the simulator's states (not the clauses); returns how many (fact, t) they rule out.
+template <class D> std::size_t check_units_hold(const typename D::instance& in, int n) {
+    auto g = model::lower<D>(in);
+    const encode::reachability_units units(g);
+    const auto e = enumerate_candidates<D>(in, n);
+    const model::simulator sim(g);
+    for (const auto& text : e.plans) {
+        std::vector<model::state> history;
+        REQUIRE_FALSE(sim.run(parse_plan(g, text), history));
+        REQUIRE(static_cast<int>(history.size()) == n + 1);
+        for (int t = 0; t <= n; ++t)
+            for (const auto& k : units.facts()) {
+                const bool holds = history[t][k.atom] == k.atom_value;
+                if (holds && !units.may_hold(k, t, n)) FAIL(text << ": S_" << t << " has " << g.atom_names[k.atom]);
+            }
+    }
+    std::size_t ruled_out = 0;
+    for (int t = 0; t <= n; ++t)
+        for (const auto& k : units.facts()) ruled_out += units.may_hold(k, t, n) ? 0 : 1;
+    return ruled_out;
 }
 
 template <class D, class Load> void for_tiny(const std::string& domain, Load load) {
@@ -98,6 +133,21 @@ TEST_CASE("encoder: candidates of the toy and tutorial domains, every makespan u
         f.base = f.cell(0, 0), f.hand = f.cell(1, 0), f.cup = f.cell(1, 1), f.goal = f.cell(2, 1);
         check_candidates<fetch::domain>(f, n, model::count_plans(model::lower<fetch::domain>(f), n));
     }
+}
+
+TEST_CASE("encoder: the reachability units rule out only facts no plan has") {
+    std::size_t ruled_out = 0;
+    for (const auto& f : instance_files(test_support::reference_file("tiny"), "legged")) {
+        CAPTURE(f);
+        const auto in = legged::load_instance(f);
+        ruled_out += check_units_hold<legged::domain>(in, in.horizon);
+    }
+    for (const auto& f : instance_files(test_support::reference_file("tiny"), "manipulation")) {
+        CAPTURE(f);
+        const auto in = manipulation::load_instance(f);
+        ruled_out += check_units_hold<manipulation::domain>(in, in.horizon);
+    }
+    CHECK(ruled_out > 0); // they do fix something
 }
 
 TEST_CASE("encoder: ALL without checks stops at the cap on public instances") {

@@ -10,7 +10,9 @@
 // Every auxiliary variable is defined exactly, so a model is fixed by its
 // action variables and model counts are plan counts. The formula grows step by
 // step (extend_to); the goal is added at a makespan, permanently or under an
-// activation literal for the incremental horizon.
+// activation literal for the incremental horizon. Given reachability units,
+// each state also gets the facts the reachability bounds rule out (implied
+// clauses: the same models).
 #include <cstdint>
 #include <map>
 #include <optional>
@@ -21,6 +23,7 @@
 #include "../model/ground.hpp"
 #include "../model/plan.hpp"
 #include "cardinality.hpp"
+#include "reachability_units.hpp"
 #include "../detail/gcc_false_positives.hpp"
 
 HYBRID_GCC_FALSE_POSITIVES_OFF
@@ -29,7 +32,9 @@ namespace hybrid::encode {
 
 class encoder {
 public:
-    explicit encoder(const model::ground_problem& g) : g_(&g), makes_true_(g.num_atoms), makes_false_(g.num_atoms) {
+    /// `bounds`, when given, must be of g and outlive the encoder.
+    explicit encoder(const model::ground_problem& g, const reachability_units* bounds = nullptr)
+        : g_(&g), bounds_(bounds), makes_true_(g.num_atoms), makes_false_(g.num_atoms) {
         in_group_.assign(g.num_atoms, 0);
         for (const auto& grp : g.groups)
             for (int v = 0; v < grp.size; ++v) in_group_[grp.first + v] = 1;
@@ -64,6 +69,7 @@ public:
     template <clause_sink S> void add_goal(S& s, int n) {
         extend_to(s, n);
         for (const auto& c : g_->goal) add_state_clause(s, n, c, sat::no_lit);
+        add_goal_bounds(s, n, sat::no_lit);
     }
 
     /// The literal that, assumed, asks for the goal on S_n (incremental horizon).
@@ -73,6 +79,7 @@ public:
         if (it != activation_.end()) return it->second;
         sat::lit act = sat::lit::positive(s.new_var());
         for (const auto& c : g_->goal) add_state_clause(s, n, c, act);
+        add_goal_bounds(s, n, act);
         activation_.emplace(n, act);
         return act;
     }
@@ -136,6 +143,24 @@ private:
         s.add_clause(out);
     }
 
+    sat::lit refuted_lit(int t, const reachability_units::refuted_fact& k) const {
+        return sat::lit::make(state_var(t, k.atom), k.atom_value);
+    }
+
+    /// S_0..S_n: the facts too far from the goal on S_n are false (under `activation`
+    /// when given). Those that cannot hold yet are fixed by add_state already.
+    template <clause_sink S> void add_goal_bounds(S& s, int n, sat::lit activation) {
+        if (!bounds_) return;
+        for (int t = 0; t <= n; ++t)
+            for (const auto& k : bounds_->facts()) {
+                if (!bounds_->may_hold(k, t, -1) || bounds_->may_hold(k, t, n)) continue;
+                if (activation == sat::no_lit)
+                    clause(s, {refuted_lit(t, k)});
+                else
+                    clause(s, {~activation, refuted_lit(t, k)});
+            }
+    }
+
     template <clause_sink S> void add_state(S& s, int t) {
         state_base_.push_back(fresh_block(s, g_->num_atoms));
         std::vector<sat::lit> x;
@@ -150,6 +175,9 @@ private:
             }
         }
         for (const auto& c : g_->invariants) add_state_clause(s, t, c, sat::no_lit);
+        if (bounds_ && t > 0)
+            for (const auto& k : bounds_->facts())
+                if (!bounds_->may_hold(k, t, -1)) clause(s, {refuted_lit(t, k)});
         for (const auto& amo : g_->state_at_most_one) {
             x.clear();
             for (auto l : amo) x.push_back(state_lit(t, l));
@@ -207,6 +235,7 @@ private:
     }
 
     const model::ground_problem* g_;
+    const reachability_units* bounds_;
     std::vector<std::vector<std::int32_t>> makes_true_, makes_false_;
     std::vector<char> in_group_;
     std::vector<sat::var> state_base_, action_base_;

@@ -88,7 +88,7 @@ public:
         } catch (const limit_reached&) {
             throw time_limit_error("the time limit ran out while Pre's checks were precomputed for the formula");
         }
-        encode::encoder enc(*g_);
+        encode::encoder enc(*g_, bounds());
         for (int t = 0; t <= n; ++t) {
             enc.extend_to(buf, t);
             add_state_constraints(buf, enc, t, false);
@@ -214,7 +214,7 @@ private:
             propagator_ = std::make_unique<model_hook>(model_hook{on_model, this});
         }
         solver_ = std::make_unique<solver_type>(*propagator_, opt_.sat);
-        encoder_ = std::make_unique<encode::encoder>(*g_);
+        encoder_ = std::make_unique<encode::encoder>(*g_, bounds());
         nogoods_.mark_applied();
         states_ = 0;
         goal_added_ = false;
@@ -223,6 +223,13 @@ private:
         for (const auto& p : discarded_) block(p);
         refuted_since_restart_ = 0;
         stats_.encode_seconds += std::chrono::duration<double>(clock::now() - t0).count();
+    }
+
+    /// The reachability units of the ground problem, computed once (none when the options say so).
+    const encode::reachability_units* bounds() {
+        if (!opt_.reachability_units) return nullptr;
+        if (!bounds_) bounds_.emplace(*g_);
+        return &*bounds_;
     }
 
     void grow(int n) {
@@ -418,6 +425,7 @@ private:
     std::vector<char> interleaved_, lookahead_;              // per check kind, from interleave()
     std::unique_ptr<propagator_type> propagator_;
     std::unique_ptr<solver_type> solver_;
+    std::optional<encode::reachability_units> bounds_;
     std::unique_ptr<encode::encoder> encoder_;
     int states_ = 0, horizon_ = 0;
     sat::lit activation_ = sat::no_lit;

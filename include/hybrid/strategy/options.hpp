@@ -41,7 +41,10 @@ struct solve_options {
     int batch = 8;                                    ///< Replan batch mode: candidates refuted per restart
     std::uint64_t pre_limit = std::uint64_t{1} << 24; ///< the largest input space Pre accepts
     bool keep_plans = true;                           ///< keep the plans in the result (not only their count)
-    const std::atomic<bool>* interrupt = nullptr;     ///< set it to stop the run (partial statistics)
+    /// Add the reachability bounds' units to the SAT encoding (encode/reachability_units.hpp):
+    /// implied clauses, the same plans; false gives the paper's encoding as it is.
+    bool reachability_units = true;
+    const std::atomic<bool>* interrupt = nullptr; ///< set it to stop the run (partial statistics)
     /// The SAT search's knobs (seed, restarts, phase); its limits are set from the fields above.
     sat::config sat = {};
     std::function<void(const plan&)> on_plan = {}; ///< called on each feasible plan
