@@ -28,7 +28,8 @@ public:
 
     /// Searches from `init` at makespan n; prune(t, values) drops a state of
     /// depth t at once (a bound), keep(t, values) filters the others, visit(plan, history) answers whether a candidate
-    /// is accepted.
+    /// is accepted. Contract: prune(t, values) holds for every state with a fact
+    /// farther than n - t from the goal by the generator's fact distances.
     template <class Prune, class Keep, class Visit, class Tick>
     bool run(const std::int32_t* init, int n, Prune&& prune, Keep&& keep, Visit&& visit, Tick&& tick) {
         if (static_cast<int>(dead_.size()) != n + 1) {
@@ -79,12 +80,15 @@ private:
         f.step_begin.assign(1, 0);
         f.values.clear();
         const std::int32_t nv = gen_->num_vars();
-        gen_->expand(history_[t].data(), [&](const std::vector<std::int32_t>& step, const std::int32_t* next) {
-            if (prune(t + 1, next)) return;
-            f.steps.insert(f.steps.end(), step.begin(), step.end());
-            f.step_begin.push_back(static_cast<std::uint32_t>(f.steps.size()));
-            f.values.insert(f.values.end(), next, next + nv);
-        });
+        gen_->expand(
+            history_[t].data(),
+            [&](const std::vector<std::int32_t>& step, const std::int32_t* next) {
+                if (prune(t + 1, next)) return;
+                f.steps.insert(f.steps.end(), step.begin(), step.end());
+                f.step_begin.push_back(static_cast<std::uint32_t>(f.steps.size()));
+                f.values.insert(f.values.end(), next, next + nv);
+            },
+            n_ - (t + 1));
         std::vector<word> packed(layout_->words());
         const std::size_t count = f.step_begin.size() - 1;
         // Closest to the goal first (the bound as a heuristic), ties in generation order.

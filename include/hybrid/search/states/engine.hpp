@@ -92,7 +92,9 @@ private:
         checks_.precompute(opt_.pre_limit, [this] { check_limits(); });
         stats_.precompute_seconds += std::chrono::duration<double>(clock::now() - t0).count();
         t0 = clock::now();
-        distance_ = std::make_unique<goal_distance>(vars_, model::analyse_reachability(*g_));
+        const auto reach = model::analyse_reachability(*g_);
+        distance_ = std::make_unique<goal_distance>(vars_, reach);
+        gen_.set_fact_distances(reach.to_goal); // the facts prune() drops, left out while steps are chosen
         stats_.encode_seconds += std::chrono::duration<double>(clock::now() - t0).count();
     }
 

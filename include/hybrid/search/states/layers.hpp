@@ -27,6 +27,9 @@ public:
     /// Builds layers 0..n from `init`. prune(t, values) is a cheap test that
     /// drops a state of depth t at once (a bound); keep(t, values, parent) the costly
     /// one (parent: the values of the state it was generated from, or null); tick() is called now and then.
+    /// Contract: prune(t, values) holds for every state with a fact farther than
+    /// n - t from the goal by the generator's fact distances (expand's budget),
+    /// and keep's answer depends on the values only.
     template <class Prune, class Keep, class Tick>
     void build(const std::int32_t* init, int n, Prune&& prune, Keep&& keep, Tick&& tick) {
         n_ = n;
@@ -46,23 +49,31 @@ public:
             for (std::uint32_t i = 0; i < from.states.size(); ++i) {
                 if ((++ticks & 255) == 0) tick();
                 layout_->unpack(from.states.at(i), values.data());
-                gen_->expand(values.data(), [&](const std::vector<std::int32_t>& step, const std::int32_t* next) {
-                    if (prune(t + 1, next)) return;
-                    layout_->pack(next, packed.data());
-                    std::uint32_t j = to.states.find(packed.data());
-                    if (j == state_table::none) {
-                        if (!keep(t + 1, next, values.data())) return; // checks are cached: asking again is cheap
-                        j = to.states.insert(packed.data(), inserted);
-                        if (limits_.max_layer_states && to.states.size() > limits_.max_layer_states)
-                            throw search_stopped{"layer " + std::to_string(t + 1) + " has more than " +
-                                                 std::to_string(limits_.max_layer_states) + " states"};
-                    }
-                    from.edges.push_back({j, steps_.intern(step)});
-                });
+                gen_->expand(
+                    values.data(),
+                    [&](const std::vector<std::int32_t>& step, const std::int32_t* next) {
+                        if (prune(t + 1, next)) return;
+                        layout_->pack(next, packed.data());
+                        std::uint32_t j = to.states.find(packed.data());
+                        if (j == state_table::none) {
+                            if (to.rejected.find(packed.data()) != state_table::none) return;
+                            if (!keep(t + 1, next, values.data())) {
+                                to.rejected.insert(packed.data(), inserted); // reached again from other parents
+                                return;
+                            }
+                            j = to.states.insert(packed.data(), inserted);
+                            if (limits_.max_layer_states && to.states.size() > limits_.max_layer_states)
+                                throw search_stopped{"layer " + std::to_string(t + 1) + " has more than " +
+                                                     std::to_string(limits_.max_layer_states) + " states"};
+                        }
+                        from.edges.push_back({j, steps_.intern(step)});
+                    },
+                    n - (t + 1));
                 from.edge_begin.push_back(static_cast<std::uint32_t>(from.edges.size()));
                 if (limits_.memory_mb && (i & 1023) == 0 && bytes() > (limits_.memory_mb << 20))
                     throw search_stopped{"the search's tables exceed " + std::to_string(limits_.memory_mb) + " MiB"};
             }
+            to.rejected.clear(); // only layer t + 1's own generation asks it
         }
         // Paths to the goal, backwards.
         layer& last = layers_[n];
@@ -116,7 +127,7 @@ public:
     std::size_t bytes() const {
         std::size_t b = 0;
         for (const auto& l : layers_)
-            b += l.states.bytes() + l.edges.capacity() * sizeof(edge) +
+            b += l.states.bytes() + l.rejected.bytes() + l.edges.capacity() * sizeof(edge) +
                  l.edge_begin.capacity() * sizeof(std::uint32_t) + l.ways.capacity() * sizeof(path_count);
         return b;
     }
@@ -127,8 +138,9 @@ private:
         std::uint32_t to, step;
     };
     struct layer {
-        explicit layer(int words) : states(words) {}
+        explicit layer(int words) : states(words), rejected(words) {}
         state_table states;
+        state_table rejected; ///< states that failed keep, while the layer is generated
         std::vector<std::uint32_t> edge_begin;
         std::vector<edge> edges;
         std::vector<path_count> ways;

@@ -14,6 +14,7 @@
 // clauses with "x == v" tests only count, per action, how many of them some
 // true fact satisfies.
 #include <algorithm>
+#include <cassert>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -143,6 +144,7 @@ public:
         forbidden_.assign(na, 0);
         fired_stamp_.assign(na, 0);
         fired_.resize(na);
+        changes_.assign(na, 0);
         on_.assign(na, 0);
         set_stamp_.assign(nx_, 0);
         set_value_.assign(nx_, 0);
@@ -168,10 +170,18 @@ public:
         return true;
     }
 
+    /// Admissible distances to the goal, one per fact of the state variables
+    /// (model::unreachable: none), for the budget of expand.
+    void set_fact_distances(std::vector<int> distances) { fact_distance_ = std::move(distances); }
+
     /// Calls f(step, next) for every valid step from v whose successor satisfies
     /// the state constraints; step lists the actions in increasing id order,
     /// next points at the successor's values (both valid during the call only).
-    template <class F> void expand(const std::int32_t* v, F&& f) {
+    /// With a budget (set_fact_distances first), the steps whose successor has
+    /// a fact farther than `budget` from the goal may be left out: an action
+    /// with an effect in v that sets such a fact is, since every step with it
+    /// either has disagreeing effects or leads there.
+    template <class F> void expand(const std::int32_t* v, F&& f, int budget = no_budget) {
         ++stamp_;
         residual_.clear();
         candidates_.clear();
@@ -200,11 +210,13 @@ public:
         for (std::int32_t a = 0; a < g_->num_actions; ++a) {
             if (never_[a] || forbidden_[a] == stamp_) continue;
             if (eq_need_[a] && (action_stamp_[a] != stamp_ || eq_count_[a] != eq_need_[a])) continue;
+            if (budget != no_budget && too_far(a, v, budget)) continue;
             candidates_.push_back(a);
         }
         step_.clear();
+        if (!must_change(v, budget)) return;
         make_blocks();
-        choose(0, v, f);
+        choose(0, v, f, 0);
     }
 
     /// The successor of v by `step` (a valid step), or false when effects disagree.
@@ -215,7 +227,43 @@ public:
         return true;
     }
 
+    static constexpr int no_budget = -1;
+
 private:
+    /// The variables (up to 64 of them) whose value in v is farther than the budget
+    /// from the goal must change in the step: must_ gets a bit per such variable and
+    /// changes_[a] the bits of those each candidate a changes. False when some
+    /// such variable cannot change.
+    bool must_change(const std::int32_t* v, int budget) {
+        must_ = 0;
+        if (budget == no_budget) return true;
+        must_vars_.clear();
+        for (std::int32_t x = 0; x < nx_; ++x)
+            if (fact_distance_[vars_->fact(x, v[x])] > budget) {
+                if (must_vars_.size() == 64) break; // the others are left to the caller's bound
+                must_ |= std::uint64_t{1} << must_vars_.size();
+                must_vars_.push_back(x);
+            }
+        if (must_ == 0) return true;
+        std::uint64_t reachable = 0;
+        for (auto a : candidates_) {
+            std::uint64_t m = 0;
+            for (const auto& t : fired(a, v))
+                for (std::size_t k = 0; k < must_vars_.size(); ++k)
+                    if (t.var == must_vars_[k] && t.value != v[t.var]) m |= std::uint64_t{1} << k;
+            changes_[a] = m;
+            reachable |= m;
+        }
+        return (reachable & must_) == must_;
+    }
+
+    bool too_far(std::int32_t a, const std::int32_t* v, int budget) {
+        assert(fact_distance_.size() == static_cast<std::size_t>(vars_->num_facts()));
+        for (const auto& t : fired(a, v))
+            if (fact_distance_[vars_->fact(t.var, t.value)] > budget) return true;
+        return false;
+    }
+
     struct effect_entry {
         var_test target;
         std::vector<var_test> conditions;
@@ -246,8 +294,8 @@ private:
     /// recursion is a set (checked as a step), extended by actions of later
     /// blocks only. Candidates of one at-most-one group form one block, so a
     /// block whose group is used or excluded is skipped whole.
-    template <class F> void choose(std::size_t block, const std::int32_t* v, F& f) {
-        leaf(v, f);
+    template <class F> void choose(std::size_t block, const std::int32_t* v, F& f, std::uint64_t changed) {
+        if ((changed & must_) == must_) leaf(v, f);
         for (std::size_t b = block; b < blocks_.size(); ++b) {
             const std::int32_t k = block_group_[b];
             if (k >= 0 && blocked(k)) continue;
@@ -257,7 +305,7 @@ private:
                 for (auto g : groups_of_[a]) ++members_[g];
                 on_[a] = 1;
                 step_.push_back(a);
-                choose(b + 1, v, f);
+                choose(b + 1, v, f, changed | changes_[a]);
                 step_.pop_back();
                 on_[a] = 0;
                 for (auto g : groups_of_[a]) --members_[g];
@@ -364,7 +412,11 @@ private:
     std::vector<std::vector<var_test>> invariants_, at_most_one_, goal_;
     std::vector<std::vector<std::int32_t>> inv_by_fact_;
     std::vector<std::int32_t> inv_general_;
+    std::vector<int> fact_distance_;
     // per-state scratch
+    std::uint64_t must_ = 0;
+    std::vector<std::int32_t> must_vars_;
+    std::vector<std::uint64_t> changes_;
     std::uint64_t stamp_ = 0, set_round_ = 0;
     std::vector<std::uint64_t> clause_stamp_, action_stamp_, forbidden_, fired_stamp_, set_stamp_;
     std::vector<std::int32_t> eq_count_, set_value_, next_, residual_, candidates_, step_;
