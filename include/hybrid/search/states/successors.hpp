@@ -92,6 +92,15 @@ public:
                     amo_key_[a] = k;
                     break;
                 }
+        // Block order: by first at-most-one group, then by id.
+        std::vector<std::int32_t> order(na);
+        for (std::int32_t a = 0; a < na; ++a) order[a] = a;
+        std::stable_sort(order.begin(), order.end(),
+                         [&](std::int32_t a, std::int32_t b) { return amo_key_[a] < amo_key_[b]; });
+        block_rank_.assign(na, 0);
+        for (std::int32_t r = 0; r < na; ++r) block_rank_[order[r]] = r;
+        for (auto a : order)
+            if (!never_[a] && eq_need_[a] == 0) free_actions_.push_back(a);
         // Effects: unconditional, indexed by their first "x == v" condition, or the rest.
         effects_.resize(na);
         for (std::size_t e = 0; e < g.effects.size(); ++e) {
@@ -132,6 +141,29 @@ public:
             std::vector<var_test> tests;
             for (auto l : amo) tests.push_back(vars.test(l));
             at_most_one_.push_back(std::move(tests));
+        }
+        // The same constraints under every variable that can falsify them, for changed_state_ok.
+        inv_falsified_by_.resize(vars.num_facts());
+        inv_of_var_.resize(nx_);
+        amo_of_var_.resize(nx_);
+        for (std::size_t id = 0; id < invariants_.size(); ++id) {
+            std::vector<std::int32_t> eq_vars;
+            for (const auto& t : invariants_[id]) {
+                if (t.eq)
+                    eq_vars.push_back(t.var);
+                else
+                    inv_falsified_by_[vars.fact(t.var, t.value)].push_back(static_cast<std::int32_t>(id));
+            }
+            std::sort(eq_vars.begin(), eq_vars.end());
+            eq_vars.erase(std::unique(eq_vars.begin(), eq_vars.end()), eq_vars.end());
+            for (auto x : eq_vars) inv_of_var_[x].push_back(static_cast<std::int32_t>(id));
+        }
+        for (std::size_t id = 0; id < at_most_one_.size(); ++id) {
+            std::vector<std::int32_t> in;
+            for (const auto& t : at_most_one_[id]) in.push_back(t.var);
+            std::sort(in.begin(), in.end());
+            in.erase(std::unique(in.begin(), in.end()), in.end());
+            for (auto x : in) amo_of_var_[x].push_back(static_cast<std::int32_t>(id));
         }
         for (const auto& lits : g.goal) {
             std::vector<var_test> tests;
@@ -201,18 +233,28 @@ public:
                 if (clause_stamp_[id] == stamp_) continue;
                 clause_stamp_[id] = stamp_;
                 const auto a = clauses_[id].absent[0];
-                if (action_stamp_[a] != stamp_) action_stamp_[a] = stamp_, eq_count_[a] = 0;
+                if (action_stamp_[a] != stamp_) action_stamp_[a] = stamp_, eq_count_[a] = 0, touched_.push_back(a);
                 ++eq_count_[a];
             }
         }
         for (auto id : eq_general_) violated(id);
         for (auto id : static_residual_) residual_.push_back(id);
-        for (std::int32_t a = 0; a < g_->num_actions; ++a) {
-            if (never_[a] || forbidden_[a] == stamp_) continue;
-            if (eq_need_[a] && (action_stamp_[a] != stamp_ || eq_count_[a] != eq_need_[a])) continue;
-            if (budget != no_budget && too_far(a, v, budget)) continue;
+        // The actions without "x == v" preconditions, and those whose all hold here, in block order.
+        auto consider = [&](std::int32_t a) {
+            if (never_[a] || forbidden_[a] == stamp_) return;
+            if (budget != no_budget && too_far(a, v, budget)) return;
             candidates_.push_back(a);
-        }
+        };
+        for (auto a : touched_)
+            if (eq_count_[a] == eq_need_[a]) consider(a);
+        touched_.clear();
+        std::sort(candidates_.begin(), candidates_.end(),
+                  [&](std::int32_t a, std::int32_t b) { return block_rank_[a] < block_rank_[b]; });
+        const std::size_t touched_end = candidates_.size();
+        for (auto a : free_actions_) consider(a);
+        std::inplace_merge(candidates_.begin(), candidates_.begin() + static_cast<std::ptrdiff_t>(touched_end),
+                           candidates_.end(),
+                           [&](std::int32_t a, std::int32_t b) { return block_rank_[a] < block_rank_[b]; });
         step_.clear();
         if (!must_change(v, budget)) return;
         make_blocks();
@@ -323,10 +365,8 @@ private:
             if (blocked(k)) return false;
         return true;
     }
-    /// Orders the candidates by their first at-most-one group and cuts them into blocks.
+    /// Cuts the candidates, in block order, into blocks.
     void make_blocks() {
-        std::stable_sort(candidates_.begin(), candidates_.end(),
-                         [&](std::int32_t a, std::int32_t b) { return amo_key_[a] < amo_key_[b]; });
         blocks_.clear();
         block_group_.clear();
         block_begin_.clear();
@@ -352,10 +392,29 @@ private:
             if (!sat) return;
         }
         if (!successor(v, step_)) return;
-        if (!state_ok(next_.data())) return;
+        if (!changed_state_ok(v, next_.data())) return;
         sorted_.assign(step_.begin(), step_.end());
         std::sort(sorted_.begin(), sorted_.end());
         f(static_cast<const std::vector<std::int32_t>&>(sorted_), static_cast<const std::int32_t*>(next_.data()));
+    }
+
+    /// state_ok(next), given that v (its predecessor) satisfies it: a constraint
+    /// that next breaks has a variable that changed and falsifies it.
+    bool changed_state_ok(const std::int32_t* v, const std::int32_t* next) const {
+        assert(state_ok(v));
+        for (std::int32_t x = 0; x < nx_; ++x) {
+            if (next[x] == v[x]) continue;
+            for (auto id : inv_falsified_by_[vars_->fact(x, next[x])])
+                if (!any_holds(invariants_[id], next)) return false;
+            for (auto id : inv_of_var_[x])
+                if (!any_holds(invariants_[id], next)) return false;
+            for (auto id : amo_of_var_[x]) {
+                int n = 0;
+                for (const auto& t : at_most_one_[id]) n += t.holds(next);
+                if (n > 1) return false;
+            }
+        }
+        return true;
     }
 
     /// The effects of action a that fire in v (computed once per state).
@@ -406,12 +465,14 @@ private:
     std::vector<std::vector<std::int32_t>> groups_of_, exclusive_;
     std::vector<std::int32_t> required_;
     std::vector<int> members_;
+    std::vector<std::int32_t> block_rank_, free_actions_, touched_; ///< block order; no "x == v" precondition
     std::vector<std::int32_t> amo_key_, blocks_, block_group_, sorted_;
     std::vector<std::uint32_t> block_begin_;
     std::vector<action_effects> effects_;
     std::vector<std::vector<var_test>> invariants_, at_most_one_, goal_;
     std::vector<std::vector<std::int32_t>> inv_by_fact_;
     std::vector<std::int32_t> inv_general_;
+    std::vector<std::vector<std::int32_t>> inv_falsified_by_, inv_of_var_, amo_of_var_;
     std::vector<int> fact_distance_;
     // per-state scratch
     std::uint64_t must_ = 0;
