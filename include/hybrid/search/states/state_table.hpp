@@ -1,7 +1,9 @@
 #pragma once
 // A set of packed states with dense indices: the states in one flat array,
 // an open-addressing index over them (linear probing, power-of-two size,
-// grown at load 1/2). Indices are stable; nothing is ever removed.
+// grown at load 1/2). A slot holds the index and 32 bits of the state's hash,
+// so that a probe reads a state only when the hashes agree. Indices are
+// stable; nothing is ever removed.
 #include <cstdint>
 #include <vector>
 
@@ -13,34 +15,38 @@ class state_table {
 public:
     static constexpr std::uint32_t none = UINT32_MAX;
 
-    explicit state_table(int words) : words_(words) { slots_.assign(16, none); }
+    explicit state_table(int words) : words_(words) { slots_.assign(16, empty); }
 
     std::uint32_t size() const { return static_cast<std::uint32_t>(data_.size() / words_); }
     const word* at(std::uint32_t i) const { return data_.data() + static_cast<std::size_t>(i) * words_; }
-    std::size_t bytes() const { return data_.capacity() * sizeof(word) + slots_.capacity() * sizeof(std::uint32_t); }
+    std::size_t bytes() const { return data_.capacity() * sizeof(word) + slots_.capacity() * sizeof(std::uint64_t); }
 
     /// The index of s, inserting it when new; `inserted` says which.
     std::uint32_t insert(const word* s, bool& inserted) {
         if (2 * (size() + 1) > slots_.size()) grow();
-        std::size_t mask = slots_.size() - 1, h = hash(s) & mask;
-        while (slots_[h] != none) {
-            if (equal(at(slots_[h]), s)) {
+        const std::size_t full = hash(s), mask = slots_.size() - 1;
+        const std::uint64_t tag = tag_of(full);
+        std::size_t h = full & mask;
+        while (slots_[h] != empty) {
+            if ((slots_[h] & tag_mask) == tag && equal(at(index_of(slots_[h])), s)) {
                 inserted = false;
-                return slots_[h];
+                return index_of(slots_[h]);
             }
             h = (h + 1) & mask;
         }
         std::uint32_t i = size();
         data_.insert(data_.end(), s, s + words_);
-        slots_[h] = i;
+        slots_[h] = tag | i;
         inserted = true;
         return i;
     }
 
     std::uint32_t find(const word* s) const {
-        std::size_t mask = slots_.size() - 1, h = hash(s) & mask;
-        while (slots_[h] != none) {
-            if (equal(at(slots_[h]), s)) return slots_[h];
+        const std::size_t full = hash(s), mask = slots_.size() - 1;
+        const std::uint64_t tag = tag_of(full);
+        std::size_t h = full & mask;
+        while (slots_[h] != empty) {
+            if ((slots_[h] & tag_mask) == tag && equal(at(index_of(slots_[h])), s)) return index_of(slots_[h]);
             h = (h + 1) & mask;
         }
         return none;
@@ -48,7 +54,7 @@ public:
 
     void clear() {
         data_ = {};
-        slots_.assign(16, none);
+        slots_.assign(16, empty);
     }
 
 private:
@@ -64,22 +70,30 @@ private:
             h *= 0xff51afd7ed558ccdull;
             h ^= h >> 33;
         }
+        // The index keeps the low bits: mix every bit of the state into them.
+        h *= 0xc4ceb9fe1a85ec53ull;
+        h ^= h >> 29;
         return static_cast<std::size_t>(h);
     }
+    static constexpr std::uint64_t empty = ~std::uint64_t{0}; // index none: never a state's
+    static constexpr std::uint64_t tag_mask = ~std::uint64_t{0} << 32;
+    static std::uint64_t tag_of(std::size_t hash) { return static_cast<std::uint64_t>(hash) & tag_mask; }
+    static std::uint32_t index_of(std::uint64_t slot) { return static_cast<std::uint32_t>(slot); }
     void grow() {
-        std::vector<std::uint32_t> old(slots_.size() * 2, none);
+        std::vector<std::uint64_t> old(slots_.size() * 2, empty);
         old.swap(slots_);
         std::size_t mask = slots_.size() - 1;
-        for (std::uint32_t i = 0; i < size(); ++i) {
-            std::size_t h = hash(at(i)) & mask;
-            while (slots_[h] != none) h = (h + 1) & mask;
-            slots_[h] = i;
+        for (auto e : old) {
+            if (e == empty) continue;
+            std::size_t h = hash(at(index_of(e))) & mask;
+            while (slots_[h] != empty) h = (h + 1) & mask;
+            slots_[h] = e;
         }
     }
 
     int words_;
     std::vector<word> data_;
-    std::vector<std::uint32_t> slots_;
+    std::vector<std::uint64_t> slots_;
 };
 
 } // namespace hybrid::search::states
