@@ -156,7 +156,8 @@ private:
         for (std::uint32_t e = l.edge_begin[i]; e < l.edge_begin[i + 1]; ++e) {
             const edge& x = l.edges[e];
             if (next.ways[x.to] == 0) continue;
-            p.steps[t] = steps_.at(x.step);
+            const auto step = steps_.at(x.step);
+            p.steps[t].assign(step.begin(), step.end());
             layout_->unpack(next.states.at(x.to), history[t + 1].data());
             if (!walk_from(t + 1, x.to, p, history, visit)) return false;
         }
