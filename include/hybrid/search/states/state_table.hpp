@@ -52,9 +52,10 @@ public:
         return none;
     }
 
+    /// Empties the set and gives its memory back.
     void clear() {
-        data_ = {};
-        slots_.assign(16, empty);
+        data_ = std::vector<word>(); // not "= {}": that keeps the capacity
+        slots_ = std::vector<std::uint64_t>(16, empty);
     }
 
 private:
