@@ -32,8 +32,9 @@ struct means {
 int status = 0;
 std::map<std::string, means> summary;
 
-template <class P> void compare(const typename P::instance_type& in, const std::string& name, const char* config,
-                                int seeds, double timeout) {
+template <class P>
+void compare(const typename P::instance_type& in, const std::string& name, const char* config, int seeds,
+             double timeout) {
     for (int seed = 1; seed <= seeds; ++seed) {
         hybrid::solve_result r[2];
         for (int on = 0; on < 2; ++on) {
