@@ -12,7 +12,6 @@
 #include "../model/ground.hpp"
 #include "../model/reachability.hpp"
 #include "../model/state_variables.hpp"
-#include "../sat/types.hpp"
 
 namespace hybrid::encode {
 
@@ -21,19 +20,17 @@ public:
     /// "Fact f does not hold" on an atom: which atom, and its sign.
     struct refuted_fact {
         std::int32_t atom;
-        bool atom_value; ///< the value the atom must not have
-        int earliest;
-        int to_goal;
+        bool atom_value;   ///< the value the atom must not have
+        std::int32_t fact; ///< its fact of model::state_variables
     };
 
-    explicit reachability_units(const model::ground_problem& g) {
+    explicit reachability_units(const model::ground_problem& g) : r_(model::analyse_reachability(g)) {
         const model::state_variables vars(g);
-        const model::reachability r = model::analyse_reachability(g);
         for (std::int32_t x = 0; x < vars.size(); ++x)
             for (std::int32_t v = 0; v < vars.domain(x); ++v) {
                 const std::int32_t f = vars.fact(x, v);
-                if (r.earliest[f] == 0 && r.to_goal[f] == 0) continue; // never ruled out
-                facts_.push_back({vars.atom_of(x, v), !vars.is_boolean(x) || v == 1, r.earliest[f], r.to_goal[f]});
+                if (r_.earliest[f] == 0 && r_.to_goal[f] == 0) continue; // never ruled out
+                facts_.push_back({vars.atom_of(x, v), !vars.is_boolean(x) || v == 1, f});
             }
     }
 
@@ -42,11 +39,11 @@ public:
 
     /// Whether fact k can hold on S_t of a plan of makespan n (n < 0: no goal yet).
     bool may_hold(const refuted_fact& k, int t, int n) const {
-        if (k.earliest > t) return false;
-        return n < 0 || (k.to_goal != model::unreachable && t + k.to_goal <= n);
+        return n < 0 ? r_.earliest[k.fact] <= t : r_.may_hold(k.fact, t, n);
     }
 
 private:
+    model::reachability r_;
     std::vector<refuted_fact> facts_;
 };
 
