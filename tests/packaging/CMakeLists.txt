@@ -72,35 +72,45 @@ packaging_build_test(packaging_odr_build packaging_odr FIXTURES_SETUP packaging_
 add_test(NAME packaging_odr COMMAND packaging_odr)
 set_tests_properties(packaging_odr PROPERTIES FIXTURES_REQUIRED packaging_odr)
 
-# Consumers: the project in consumer/ built against an install (find_package) and
+# The package as a user installs it, into one prefix for the consumers below. Only this
+# step reads the build tree, so the consumers' own builds run beside the header tests.
+set(packaging_prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
+add_test(NAME packaging_install
+  COMMAND ${CMAKE_COMMAND} -DHYBRID_BINARY_DIR=${PROJECT_BINARY_DIR} -DPREFIX=${packaging_prefix}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/install.cmake)
+set_tests_properties(packaging_install PROPERTIES
+  RESOURCE_LOCK hybrid_build_tree FIXTURES_SETUP packaging_prefix LABELS packaging)
+
+# Consumers: the project in consumer/ built against the install (find_package) and
 # against the source tree (add_subdirectory), each from an empty build tree.
 foreach(mode find_package add_subdirectory)
   add_test(NAME packaging_consumer_${mode}
     COMMAND ${CMAKE_COMMAND}
       -DMODE=${mode}
       -DHYBRID_SOURCE_DIR=${PROJECT_SOURCE_DIR}
-      -DHYBRID_BINARY_DIR=${PROJECT_BINARY_DIR}
+      -DPREFIX=${packaging_prefix}
       -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
       -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_${mode}
       -DGENERATOR=${CMAKE_GENERATOR}
       -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -DJOBS=${packaging_jobs}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
 endforeach()
+set_tests_properties(packaging_consumer_find_package PROPERTIES FIXTURES_REQUIRED packaging_prefix)
 
 # A user's own domain (warehouse/): its planning tool and benchmark from hybrid::tools,
 # built against the installed package with -Werror; ALL counts against BFS.
 add_test(NAME packaging_warehouse
   COMMAND ${CMAKE_COMMAND}
-    -DHYBRID_BINARY_DIR=${PROJECT_BINARY_DIR}
+    -DPREFIX=${packaging_prefix}
     -DSOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/warehouse
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/warehouse
     -DGENERATOR=${CMAKE_GENERATOR}
     -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+    -DJOBS=${packaging_jobs}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/warehouse.cmake)
-set_tests_properties(packaging_warehouse PROPERTIES LABELS "packaging;slow" RESOURCE_LOCK hybrid_build_tree TIMEOUT 3000)
-
-# Installing reads the build tree, which the header tests may be regenerating.
-set_tests_properties(packaging_consumer_find_package PROPERTIES RESOURCE_LOCK hybrid_build_tree)
+set_tests_properties(packaging_warehouse PROPERTIES
+  LABELS "packaging;slow" FIXTURES_REQUIRED packaging_prefix TIMEOUT 3000)
 
 set_tests_properties(packaging_self_contained packaging_tools_self_contained packaging_no_posix_headers
   packaging_odr_build packaging_odr

@@ -1,9 +1,8 @@
 # Builds the consumer project from scratch and runs it (cmake -P, driven by ctest).
-#   MODE=find_package      install this project's build tree into a prefix, then
-#                          find_package(hybrid CONFIG REQUIRED) with CMAKE_PREFIX_PATH
+#   MODE=find_package      find_package(hybrid CONFIG REQUIRED) with CMAKE_PREFIX_PATH at
+#                          PREFIX, where install.cmake installed this project
 #   MODE=add_subdirectory  add_subdirectory(<hybrid source dir>) from the consumer
-# Also: HYBRID_SOURCE_DIR, HYBRID_BINARY_DIR, CONSUMER_SOURCE_DIR, WORK_DIR, GENERATOR,
-# CXX_COMPILER.
+# Also: HYBRID_SOURCE_DIR, CONSUMER_SOURCE_DIR, WORK_DIR, GENERATOR, CXX_COMPILER, JOBS.
 cmake_minimum_required(VERSION 3.20)
 
 function(run)
@@ -17,8 +16,7 @@ endfunction()
 file(REMOVE_RECURSE ${WORK_DIR})
 set(consumer_options -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release)
 if(MODE STREQUAL "find_package")
-  run(${CMAKE_COMMAND} --install ${HYBRID_BINARY_DIR} --prefix ${WORK_DIR}/prefix)
-  list(APPEND consumer_options -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
+  list(APPEND consumer_options -DCMAKE_PREFIX_PATH=${PREFIX})
 elseif(MODE STREQUAL "add_subdirectory")
   list(APPEND consumer_options -DHYBRID_SOURCE_DIR=${HYBRID_SOURCE_DIR})
 else()
@@ -27,7 +25,7 @@ endif()
 
 run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${WORK_DIR}/build -G ${GENERATOR}
     -DHYBRID_CONSUMER_MODE=${MODE} ${consumer_options})
-run(${CMAKE_COMMAND} --build ${WORK_DIR}/build)
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build --parallel ${JOBS})
 
 execute_process(COMMAND ${WORK_DIR}/build/hybrid_consumer
   RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)

@@ -1,9 +1,9 @@
-# Installs hybrid with its tools component, builds the warehouse project in
-# warehouse/ against it (-Wall -Wextra -Werror) and checks what a user gets:
+# Builds the warehouse project in warehouse/ against hybrid installed with its tools
+# component at PREFIX (-Wall -Wextra -Werror) and checks what a user gets:
 # warehouse-plan's ALL counts agree across all strategies and with BFS, and
-# warehouse-bench writes its tables. Prints each tool's compile time.
-#   cmake -DHYBRID_BINARY_DIR=... -DSOURCE_DIR=<warehouse/> -DWORK_DIR=... -DGENERATOR=...
-#         -DCXX_COMPILER=... -P warehouse.cmake
+# warehouse-bench writes its tables. Prints the project's compile time.
+#   cmake -DPREFIX=... -DSOURCE_DIR=<warehouse/> -DWORK_DIR=... -DGENERATOR=...
+#         -DCXX_COMPILER=... -DJOBS=... -P warehouse.cmake
 cmake_minimum_required(VERSION 3.20)
 
 function(run)
@@ -16,16 +16,13 @@ function(run)
 endfunction()
 
 file(REMOVE_RECURSE ${WORK_DIR})
-run(${CMAKE_COMMAND} --install ${HYBRID_BINARY_DIR} --prefix ${WORK_DIR}/prefix)
 run(${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR}/build -G ${GENERATOR}
-    -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${WORK_DIR}/prefix)
-foreach(tool bfs plan bench)
-  string(TIMESTAMP start "%s")
-  run(${CMAKE_COMMAND} --build ${WORK_DIR}/build --target warehouse-${tool})
-  string(TIMESTAMP end "%s")
-  math(EXPR seconds "${end} - ${start}")
-  message(STATUS "warehouse-${tool}: built in ${seconds} s")
-endforeach()
+    -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH=${PREFIX})
+string(TIMESTAMP start "%s")
+run(${CMAKE_COMMAND} --build ${WORK_DIR}/build --parallel ${JOBS})
+string(TIMESTAMP end "%s")
+math(EXPR seconds "${end} - ${start}")
+message(STATUS "warehouse: built in ${seconds} s")
 set(bin ${WORK_DIR}/build)
 
 set(strategies pre int int-la filt repl repl-inc repl-batch)

@@ -5,6 +5,7 @@
 #include <hybrid_tools/cli/bench_main.hpp>
 
 #include "load.hpp"
+#include "planners.hpp"
 
 int main(int argc, char** argv) {
     using namespace hybrid;

@@ -1,0 +1,8 @@
+# Installs this project's build tree into PREFIX, from scratch (cmake -P, driven by ctest).
+#   cmake -DHYBRID_BINARY_DIR=... -DPREFIX=... -P install.cmake
+cmake_minimum_required(VERSION 3.20)
+file(REMOVE_RECURSE ${PREFIX})
+execute_process(COMMAND ${CMAKE_COMMAND} --install ${HYBRID_BINARY_DIR} --prefix ${PREFIX} RESULT_VARIABLE status)
+if(NOT status EQUAL 0)
+  message(FATAL_ERROR "cmake --install ${HYBRID_BINARY_DIR} --prefix ${PREFIX}: failed (${status})")
+endif()
