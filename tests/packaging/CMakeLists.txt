@@ -28,7 +28,9 @@ endfunction()
 
 # Self-containment: one translation unit per header, including only that header (twice,
 # which also checks its include guard). The units see exactly what a consumer of
-# hybrid::hybrid sees — Boost and Eigen, not nlohmann/json or Catch2.
+# hybrid::hybrid sees — Boost and Eigen, not nlohmann/json or Catch2. They are only
+# parsed and checked (-fsyntax-only): they have no code of their own to generate, and
+# generating the inline functions of what they include took a third of their build.
 set(self_contained_sources)
 foreach(header ${hybrid_public_headers})
   string(REGEX REPLACE "\\.hpp$" ".cpp" source "self_contained/${header}")
@@ -37,6 +39,7 @@ foreach(header ${hybrid_public_headers})
 endforeach()
 add_library(packaging_self_contained OBJECT EXCLUDE_FROM_ALL ${self_contained_sources})
 target_link_libraries(packaging_self_contained PRIVATE hybrid_dev)
+target_compile_options(packaging_self_contained PRIVATE -fsyntax-only)
 packaging_build_test(packaging_self_contained packaging_self_contained)
 
 # The tool side's headers (tools/lib/, the hybrid::tools target) are self-contained too.
@@ -51,6 +54,7 @@ foreach(header ${hybrid_tool_headers})
 endforeach()
 add_library(packaging_tools_self_contained OBJECT EXCLUDE_FROM_ALL ${tool_self_contained_sources})
 target_link_libraries(packaging_tools_self_contained PRIVATE hybrid_dev hybrid::tools)
+target_compile_options(packaging_tools_self_contained PRIVATE -fsyntax-only)
 packaging_build_test(packaging_tools_self_contained packaging_tools_self_contained)
 
 # No header of the library includes a POSIX header (<unistd.h>, <sys/...>, ...).
