@@ -10,6 +10,7 @@
 #include "hybrid-bench/sweep_request.hpp"
 #include "legged/domain.hpp"
 #include "legged/load.hpp"
+#include "legged/planners.hpp"
 
 namespace hybrid_bench {
 

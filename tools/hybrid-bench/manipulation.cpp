@@ -9,6 +9,7 @@
 #include "hybrid-bench/sweep_request.hpp"
 #include "manipulation/domain.hpp"
 #include "manipulation/load.hpp"
+#include "manipulation/planners.hpp"
 
 namespace hybrid_bench {
 
