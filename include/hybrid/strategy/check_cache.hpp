@@ -2,17 +2,18 @@
 // One cache of check results per check, shared by every strategy, and the only
 // place where user checks are called: it counts distinct computations, times
 // them, and turns an exception into a check_error naming the check and input.
+// A caller that evaluates many inputs in a row (Pre's tables) times them as one.
 #include <chrono>
 #include <cstdint>
 #include <span>
 #include <string>
-#include <unordered_map>
 #include <vector>
 
 #include "../error.hpp"
 #include "../model/evaluate.hpp"
 #include "../model/ground.hpp"
 #include "../stats.hpp"
+#include "result_table.hpp"
 
 namespace hybrid::strategy {
 
@@ -29,7 +30,8 @@ public:
         for (const auto& c : g.checks) {
             std::uint64_t space = 1;
             for (const auto& x : c.inputs) {
-                if (space > UINT64_MAX / static_cast<std::uint64_t>(x.domain()))
+                // Below 2^63: result_table keeps a key and its result in one word.
+                if (space > (std::uint64_t{1} << 62) / static_cast<std::uint64_t>(x.domain()))
                     throw usage_error("check '" + g.check_names[c.kind] + "': its input space is too large to index");
                 space *= static_cast<std::uint64_t>(x.domain());
             }
@@ -41,7 +43,7 @@ public:
             } else {
                 slot_.push_back(static_cast<std::int32_t>(tables_.size()));
                 if (independent[c.kind]) slot_of_kind[c.kind] = slot_.back();
-                tables_.emplace_back();
+                tables_.emplace_back(space);
                 space_.push_back(space);
             }
         }
@@ -58,50 +60,32 @@ public:
 
     /// The check's answer on `values`, computed once per distinct input
     /// (inputs that do not matter are set to 0 first).
-    bool feasible(std::int32_t c, std::span<const int> raw) {
-        canonical_.assign(raw.begin(), raw.end());
-        g_->checks[c].canonicalize(canonical_);
-        std::span<const int> values(canonical_);
-        auto& table = tables_[slot_[c]];
-        std::uint64_t k = key(c, values);
-        auto& st = stats_->checks[g_->checks[c].kind];
-        if (auto it = table.find(k); it != table.end()) {
-            ++st.cache_hits;
-#ifndef NDEBUG
-            // Debug builds recompute now and then: a check must be a function of its inputs.
-            if ((st.cache_hits & 63) == 0 && compute(c, values) != it->second)
-                throw check_error("check '" + g_->check_names[g_->checks[c].kind] +
-                                  "' gave two different answers for " + describe(c, values));
-#endif
-            return it->second;
-        }
-        auto t0 = std::chrono::steady_clock::now();
-        bool r = compute(c, values);
-        double dt = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        st.seconds += dt;
-        stats_->ll_time += dt;
-        ++st.count;
-        ++stats_->ll_count;
-        table.emplace(k, r);
-        return r;
+    bool feasible(std::int32_t c, std::span<const int> raw) { return lookup(c, raw, true); }
+    /// As feasible, but a computation is not timed: the caller times its whole batch and
+    /// records it with add_time.
+    bool feasible_untimed(std::int32_t c, std::span<const int> raw) { return lookup(c, raw, false); }
+    /// Ground check c's results are about to be recorded for (nearly) its whole input space.
+    void expect_whole_space(std::int32_t c) { tables_[slot_[c]].make_dense(); }
+    void add_time(std::int32_t c, double seconds) {
+        stats_->checks[g_->checks[c].kind].seconds += seconds;
+        stats_->ll_time += seconds;
     }
 
     /// Records results computed outside (a dedicated batch precomputation).
     void record_batch(std::int32_t c, const std::vector<std::uint8_t>& results, double seconds) {
         auto& table = tables_[slot_[c]];
+        table.make_dense();
         auto& st = stats_->checks[g_->checks[c].kind];
         std::uint64_t fresh = 0;
-        for (std::uint64_t k = 0; k < results.size(); ++k) fresh += table.emplace(k, results[k] != 0).second;
+        for (std::uint64_t k = 0; k < results.size(); ++k) fresh += table.insert(k, results[k] != 0);
         st.count += fresh;
         stats_->ll_count += fresh;
-        st.seconds += seconds;
-        stats_->ll_time += seconds;
+        add_time(c, seconds);
     }
     bool cached(std::int32_t c, std::uint64_t k, bool& out) const {
-        const auto& table = tables_[slot_[c]];
-        auto it = table.find(k);
-        if (it == table.end()) return false;
-        out = it->second;
+        const int r = tables_[slot_[c]].find(k);
+        if (r < 0) return false;
+        out = r == 1;
         return true;
     }
 
@@ -117,6 +101,37 @@ public:
     }
 
 private:
+    bool lookup(std::int32_t c, std::span<const int> raw, bool timed) {
+        canonical_.assign(raw.begin(), raw.end());
+        g_->checks[c].canonicalize(canonical_);
+        std::span<const int> values(canonical_);
+        auto& table = tables_[slot_[c]];
+        const std::uint64_t k = key(c, values);
+        auto& st = stats_->checks[g_->checks[c].kind];
+        if (const int known = table.find(k); known >= 0) {
+            ++st.cache_hits;
+#ifndef NDEBUG
+            // Debug builds recompute now and then: a check must be a function of its inputs.
+            if ((st.cache_hits & 63) == 0 && compute(c, values) != (known == 1))
+                throw check_error("check '" + g_->check_names[g_->checks[c].kind] +
+                                  "' gave two different answers for " + describe(c, values));
+#endif
+            return known == 1;
+        }
+        bool r;
+        if (timed) {
+            const auto t0 = std::chrono::steady_clock::now();
+            r = compute(c, values);
+            add_time(c, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        } else {
+            r = compute(c, values);
+        }
+        ++st.count;
+        ++stats_->ll_count;
+        table.insert(k, r);
+        return r;
+    }
+
     bool compute(std::int32_t c, std::span<const int> values) const {
         const auto& gc = g_->checks[c];
         try {
@@ -133,7 +148,7 @@ private:
     const model::ground_problem* g_;
     statistics* stats_;
     std::vector<std::int32_t> slot_; // per ground check: its table
-    std::vector<std::unordered_map<std::uint64_t, bool>> tables_;
+    std::vector<result_table> tables_;
     std::vector<std::uint64_t> space_;
     std::vector<int> canonical_;
 };

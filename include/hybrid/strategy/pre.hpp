@@ -5,6 +5,7 @@
 // support input, the one with the largest domain), one support clause listing
 // the support values that pass — or, when fewer fail than pass, one short
 // clause per failing value.
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -17,8 +18,10 @@
 namespace hybrid::strategy {
 
 /// The input table of ground check c: 1 where the check passes (first input slowest).
-/// `check_limits` runs before each input is evaluated, so that a time limit or an
-/// interrupt stops a long precomputation (it throws to stop it).
+/// `check_limits` runs before the first input and then about every millisecond of
+/// evaluation (before each input while one input takes longer), so that a time limit or
+/// an interrupt stops a long precomputation within one call of a slow check (it throws
+/// to stop it).
 template <class D, class CheckLimits>
 std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const model::ground_problem& g,
                                            check_cache<D>& cache, std::int32_t c, std::uint64_t limit,
@@ -53,14 +56,29 @@ std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const
     if (batched) return table;
     table.resize(space);
     std::vector<int> values(gc.inputs.size(), 0);
+    // Timed as one batch, and the limits looked at after a stride of inputs that doubles
+    // while a stride takes under a millisecond: reading the clock per input took a
+    // quarter of the time of a million cheap checks.
+    using clock = std::chrono::steady_clock;
+    cache.expect_whole_space(c);
+    const auto t0 = clock::now();
+    auto last = t0;
+    std::uint64_t next = 0, stride = 1;
     for (std::uint64_t k = 0; k < space; ++k) {
-        check_limits();
-        table[k] = cache.feasible(c, values);
+        if (k == next) {
+            check_limits();
+            const auto now = clock::now();
+            stride = now - last < std::chrono::milliseconds(1) ? std::min<std::uint64_t>(2 * stride, 4096) : 1;
+            last = now;
+            next = k + stride;
+        }
+        table[k] = cache.feasible_untimed(c, values);
         for (std::size_t i = values.size(); i-- > 0;) { // next tuple, last input fastest
             if (++values[i] < gc.inputs[i].domain()) break;
             values[i] = 0;
         }
     }
+    cache.add_time(c, std::chrono::duration<double>(clock::now() - t0).count());
     return table;
 }
 

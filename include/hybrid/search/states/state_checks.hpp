@@ -31,7 +31,7 @@ public:
     state_checks(const typename D::instance& in, const model::ground_problem& g, const model::state_variables& vars,
                  const strategy::strategy_table& strat, strategy::check_cache<D>& cache)
         : in_(&in), g_(&g), vars_(&vars), strat_(&strat), cache_(&cache), nogoods_(g.checks.size()),
-          tables_(g.checks.size()), memo_(g.checks.size()), sparse_memo_(g.checks.size()) {
+          tables_(g.checks.size()) {
         for (const auto& c : g.checks) {
             std::vector<model::var_test> guards;
             for (auto l : c.guards) guards.push_back(vars.test(l));
@@ -76,7 +76,7 @@ public:
             if (k == strategy_kind::pre) {
                 if (!tables_[c][cache_->key(c, values_)]) return false;
             } else if (k == strategy_kind::interleaved) {
-                if (!interleaved(c)) return false;
+                if (!cache_->feasible(c, values_)) return false;
             } else if (nogoods_[c].count(cache_->key(c, values_))) {
                 return false;
             }
@@ -108,56 +108,6 @@ public:
     bool is_replan(std::int32_t c) const { return kind(c) == strategy_kind::replan; }
 
 private:
-    /// The check through the cache, with a memo in front of it: a flat array when
-    /// the input space is small, an open-addressing table of the keys asked otherwise.
-    bool interleaved(std::int32_t c) {
-        auto& memo = memo_[c];
-        if (memo.empty() && cache_->space(c) <= memo_limit) memo.assign(cache_->space(c), -1);
-        if (memo.empty())
-            return sparse_memo_[c].answer(cache_->key(c, values_), [&] { return cache_->feasible(c, values_); });
-        auto& m = memo[cache_->key(c, values_)];
-        if (m < 0) m = cache_->feasible(c, values_) ? 1 : 0;
-        return m == 1;
-    }
-    static constexpr std::uint64_t memo_limit = std::uint64_t{1} << 22;
-
-    /// Answers by key, linear probing over a power-of-two table grown at load 1/2.
-    class sparse_memo {
-    public:
-        template <class Compute> bool answer(std::uint64_t key, Compute&& compute) {
-            assert(key < (std::uint64_t{1} << 63));
-            if (2 * (used_ + 1) > slots_.size()) grow();
-            std::size_t i = slot(key, slots_.size());
-            while (slots_[i] != empty) {
-                if ((slots_[i] >> 1) == key) return (slots_[i] & 1) != 0;
-                i = (i + 1) & (slots_.size() - 1);
-            }
-            const bool r = compute();
-            slots_[i] = key << 1 | (r ? 1 : 0);
-            ++used_;
-            return r;
-        }
-
-    private:
-        static constexpr std::uint64_t empty = ~std::uint64_t{0}; // keys are below 2^63
-        static std::size_t slot(std::uint64_t key, std::size_t size) {
-            key *= 0x9e3779b97f4a7c15ull;
-            return static_cast<std::size_t>(key ^ key >> 32) & (size - 1);
-        }
-        void grow() {
-            std::vector<std::uint64_t> old(std::max<std::size_t>(64, slots_.size() * 2), empty);
-            old.swap(slots_);
-            for (auto e : old)
-                if (e != empty) {
-                    std::size_t i = slot(e >> 1, slots_.size());
-                    while (slots_[i] != empty) i = (i + 1) & (slots_.size() - 1);
-                    slots_[i] = e;
-                }
-        }
-        std::vector<std::uint64_t> slots_;
-        std::size_t used_ = 0;
-    };
-
     struct reader {
         model::var_test test; ///< a boolean input: this test; a value range: its variable
         bool range;
@@ -189,8 +139,6 @@ private:
     std::vector<std::vector<std::int32_t>> vars_read_;
     std::vector<std::unordered_set<std::uint64_t>> nogoods_;
     std::vector<std::vector<std::uint8_t>> tables_;
-    std::vector<std::vector<std::int8_t>> memo_;
-    std::vector<sparse_memo> sparse_memo_;
     std::vector<int> values_;
 };
 
