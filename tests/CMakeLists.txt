@@ -7,6 +7,22 @@ string(REPLACE "-O3" "-O1" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
 set(hybrid_optimised_tests search_states reliability_planning_differential_legged
     reliability_planning_differential_manipulation strategy_empty_steps)
 
+# ctest -j starts the tests of highest COST first. A fresh build tree has no timings of
+# its own yet (Testing/Temporary/CTestCostData.txt), and the longest tests, started last,
+# left one core idle at the end of the run; these are their seconds, measured.
+set(hybrid_test_costs packaging_warehouse=160 examples_manipulation_plans=100 packaging_tools_self_contained=95
+    packaging_self_contained=85 reliability_planning_differential_legged=70 examples_legged_plans_slow=55
+    search_states=50 examples_legged_plans=50 search_states_slow=33 examples_manipulation_plans_slow=33
+    strategy_combinations_slow=27)
+# hybrid_test_cost(TEST) — gives TEST its COST from the list above (in TEST's directory).
+function(hybrid_test_cost test)
+  foreach(entry ${hybrid_test_costs})
+    if(entry MATCHES "^${test}=(.*)$")
+      set_tests_properties(${test} PROPERTIES COST ${CMAKE_MATCH_1})
+    endif()
+  endforeach()
+endfunction()
+
 # One Catch2 main, compiled once and linked into every test executable.
 find_package(Catch2 2.13 REQUIRED)
 add_library(hybrid_catch_main OBJECT catch_main.cpp)
@@ -51,6 +67,7 @@ function(hybrid_add_tests group)
       set(target ${group}_tests)
     endif()
     add_test(NAME ${test} COMMAND ${target} "-#" -w NoTests "[#${file}]~[.]")
+    hybrid_test_cost(${test})
     set_property(GLOBAL PROPERTY hybrid_test_target_${test} ${target})
     set_property(GLOBAL PROPERTY hybrid_test_file_${test} ${file})
   endforeach()
@@ -80,6 +97,7 @@ function(hybrid_add_slow_test test)
   get_property(file GLOBAL PROPERTY hybrid_test_file_${test})
   add_test(NAME ${test}_slow COMMAND ${target} "-#" -w NoTests "[#${file}][slow]")
   set_tests_properties(${test}_slow PROPERTIES LABELS slow)
+  hybrid_test_cost(${test}_slow)
 endfunction()
 
 file(GLOB hybrid_test_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
@@ -88,3 +106,4 @@ foreach(dir ${hybrid_test_dirs})
     add_subdirectory(${dir})
   endif()
 endforeach()
+

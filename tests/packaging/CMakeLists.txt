@@ -24,6 +24,7 @@ function(packaging_build_test name target)
             --target ${target} --parallel ${packaging_jobs} ${packaging_keep_going})
   # Two builds of one tree at once would race on its regeneration.
   set_tests_properties(${name} PROPERTIES RESOURCE_LOCK hybrid_build_tree ${ARGN})
+  hybrid_test_cost(${name})
 endfunction()
 
 # Self-containment: one translation unit per header, including only that header (twice,
@@ -115,6 +116,7 @@ add_test(NAME packaging_warehouse
     -P ${CMAKE_CURRENT_SOURCE_DIR}/warehouse.cmake)
 set_tests_properties(packaging_warehouse PROPERTIES
   LABELS "packaging;slow" FIXTURES_REQUIRED packaging_prefix TIMEOUT 3000)
+hybrid_test_cost(packaging_warehouse)
 
 set_tests_properties(packaging_self_contained packaging_tools_self_contained packaging_no_posix_headers
   packaging_odr_build packaging_odr
