@@ -17,6 +17,7 @@
 
 #include "legged/domain.hpp"
 #include "legged/load.hpp"
+#include "legged/planners.hpp"
 
 // A namespace per file: the folder's tests build as one unit.
 namespace sweep_test {
@@ -27,6 +28,8 @@ namespace {
 
 using filt = planner<legged::domain, Filter<legged::leg_reach>, Filter<legged::balance>>;
 using pre_int = planner<legged::domain, Pre<legged::leg_reach>, Interleaved<legged::balance>>;
+using pre_int_states =
+    planner<legged::domain, search::state_space, Pre<legged::leg_reach>, Interleaved<legged::balance>>;
 
 std::vector<std::string> tiny_legged() {
     std::vector<std::string> out;
@@ -61,6 +64,27 @@ struct hungry_planner {
 };
 
 } // namespace
+
+TEST_CASE("a state-space configuration is labelled by its search and counts the plans of the SAT one") {
+    const auto configs = bench::configurations<legged::domain>(hana::tuple_t<pre_int, pre_int_states>);
+    REQUIRE(configs.size() == 2);
+    CHECK(configs[1].label == "PRE+INT/states");
+    CHECK(configs[1].spec == configs[0].spec);
+    const auto instances = bench::load_instances(tiny_legged(), legged::load_instance);
+    bench::sweep_options opt;
+    opt.timeout = 30;
+    opt.modes = {mode::all};
+    const auto records = bench::sweep("legged", configs, instances, opt);
+    REQUIRE(records.size() == instances.size() * 2);
+    for (const auto& a : records)
+        for (const auto& b : records)
+            if (a.instance == b.instance && a.config == "PRE+INT" && b.config == "PRE+INT/states") {
+                INFO(a.instance);
+                CHECK(a.status == bench::run_status::ok);
+                CHECK(b.status == bench::run_status::ok);
+                CHECK(a.stats.plans == b.stats.plans);
+            }
+}
 
 TEST_CASE("the sweep writes one well-formed line per run, agreeing with in-process planners") {
     const auto configs = bench::configurations<legged::domain>(hana::tuple_t<filt, bench::labelled<"P+I", pre_int>>);

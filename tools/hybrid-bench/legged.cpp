@@ -1,6 +1,7 @@
 // The legged configurations of the benchmark: the paper's six (PRE on the
 // leg check, which has a small input space, and FILT, REPL or INT on
-// balance; or one strategy on both), and three beyond the paper.
+// balance; or one strategy on both), three beyond the paper, and INT and PRE+INT
+// with the state-space search (INT/states, PRE+INT/states).
 #include <boost/hana/tuple.hpp>
 #include <boost/hana/type.hpp>
 
@@ -30,7 +31,9 @@ const auto& configurations() {
             legged_planner<Pre<leg_reach>, Interleaved<balance>>,
             legged_planner<Replan<leg_reach, replan_mode::incremental>, Replan<balance, replan_mode::incremental>>,
             legged_planner<Replan<leg_reach, replan_mode::batch>, Replan<balance, replan_mode::batch>>,
-            legged_planner<Interleaved<leg_reach, lookahead::on>, Interleaved<balance, lookahead::on>>>);
+            legged_planner<Interleaved<leg_reach, lookahead::on>, Interleaved<balance, lookahead::on>>,
+            legged_planner<search::state_space, Interleaved<leg_reach>, Interleaved<balance>>,
+            legged_planner<search::state_space, Pre<leg_reach>, Interleaved<balance>>>);
     return all;
 }
 

@@ -1,5 +1,6 @@
 // The manipulation configurations of the benchmark: the paper's four (one
-// strategy on both checks) and three beyond the paper.
+// strategy on both checks), three beyond the paper, and PRE and INT with the
+// state-space search (PRE/states, INT/states).
 #include <boost/hana/tuple.hpp>
 #include <boost/hana/type.hpp>
 
@@ -30,7 +31,9 @@ const auto& configurations() {
             manipulation_planner<Replan<robots_check, replan_mode::incremental>,
                                  Replan<payload_check, replan_mode::incremental>>,
             manipulation_planner<Replan<robots_check, replan_mode::batch>, Replan<payload_check, replan_mode::batch>>,
-            manipulation_planner<Interleaved<robots_check, lookahead::on>, Interleaved<payload_check, lookahead::on>>>);
+            manipulation_planner<Interleaved<robots_check, lookahead::on>, Interleaved<payload_check, lookahead::on>>,
+            manipulation_planner<search::state_space, Pre<robots_check>, Pre<payload_check>>,
+            manipulation_planner<search::state_space, Interleaved<robots_check>, Interleaved<payload_check>>>);
     return all;
 }
 

@@ -9,7 +9,8 @@
 //         hybrid::bench::labelled<"PRE+INT", hybrid::planner<legged::domain, hybrid::Pre<legged::leg_reach>,
 //                                                             hybrid::Interleaved<legged::balance>>>>);
 //
-// Each element instantiates one specialised planner; list only those measured.
+// Each element instantiates one specialised planner; list only those measured. A
+// planner of another search than SAT is labelled with its name: "INT/states".
 #include <algorithm>
 #include <functional>
 #include <string>
@@ -57,6 +58,12 @@ template <class Instance> struct configuration {
 namespace detail {
 template <class T> struct unlabelled { using planner = T; };
 template <fixed_string L, class P> struct unlabelled<labelled<L, P>> { using planner = P; };
+/// "" for the SAT search, the default; "/states" for the state-space search.
+template <class P> std::string search_suffix() {
+    if constexpr (requires { P::search_type::name; })
+        if (std::string_view(P::search_type::name) != "sat") return "/" + std::string(P::search_type::name);
+    return "";
+}
 } // namespace detail
 
 /// The configurations of domain D that `types` (a hana::tuple_t of planner
@@ -76,7 +83,7 @@ template <class D, class Types> std::vector<configuration<typename D::instance>>
         if constexpr (requires { element::label; })
             label = std::string(element::label);
         else
-            label = configuration_label(table);
+            label = configuration_label(table) + detail::search_suffix<P>();
         out.push_back(
             {label, configuration_spec(table, check_names<D>()),
              [](const typename D::instance& in, const solve_options& opt) { return P(in).solve(opt).stats; }});

@@ -8,6 +8,7 @@ namespace hybrid::search {
 
 struct sat {
     static constexpr bool is_search_template = true;
+    static constexpr const char* name = "sat"; ///< as hybrid-plan --search names it
     template <class D, class... Policies> using engine = strategy::engine<D, Policies...>;
 };
 

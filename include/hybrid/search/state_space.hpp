@@ -13,6 +13,7 @@ namespace hybrid::search {
 
 struct state_space {
     static constexpr bool is_search_template = true;
+    static constexpr const char* name = "states"; ///< as hybrid-plan --search names it
 
     template <class D, class... P> class engine : public states::state_engine<D> {
         using comp = strategy::composition<D, P...>;
