@@ -19,11 +19,25 @@
 // for a functional one. Optional: `static std::vector<std::uint8_t>
 // precompute(const instance&, int object)`, a dedicated batch computation of the
 // whole input space (first read slowest), used by Pre instead of one call per input.
+//
+// Optional: `static void explain(const instance&, int object, std::span<const int> v,
+// hybrid::check_explanation& e)`, called on a failing input v (canonical: an input
+// that does not matter is 0). e starts as v itself — each input that matters
+// allows its value only, the others allow every value — and the hook may allow
+// more values (never fewer). Contract (soundness): every input that e covers
+// fails too. The nogoods built from the failure then rule out more inputs at
+// once: an input that allows every value leaves the nogood (Interleaved and
+// Replan); one that allows several values adds the others as a disjunction
+// (Replan's forbidden inputs; Interleaved keeps it as its value). Without the
+// hook, or with solve_options::check_explanations off, a nogood is the failing
+// input. Debug builds try a few covered inputs of each explanation.
 #include <concepts>
 #include <cstdint>
 #include <span>
 #include <string_view>
 #include <vector>
+
+#include "check_explanation.hpp"
 
 namespace hybrid {
 
@@ -59,6 +73,12 @@ constexpr bool object_independent_v = [] {
 
 template <class C, class Instance> concept batch_precomputed = requires(const Instance& in) {
     { C::precompute(in, 0) } -> std::convertible_to<std::vector<std::uint8_t>>;
+};
+
+/// A check with the optional `explain` hook (see above).
+template <class C, class Instance>
+concept explained_check = requires(const Instance& in, std::span<const int> v, check_explanation& e) {
+    { C::explain(in, 0, v, e) } -> std::same_as<void>;
 };
 
 } // namespace hybrid

@@ -57,4 +57,27 @@ bool evaluate_check(const typename D::instance& in, std::int32_t kind, int objec
     return result;
 }
 
+/// Whether check type number `kind` of the domain has an `explain` hook.
+template <class D> bool explains_check(std::int32_t kind) {
+    bool result = false;
+    std::int32_t k = 0;
+    for_each_type<typename D::checks>([&]<class C>(C*) {
+        if (k++ == kind) result = explained_check<C, typename D::instance>;
+    });
+    return result;
+}
+
+/// Calls the `explain` hook of check type number `kind` on its failing input
+/// `values` (nothing when it has none).
+template <class D>
+void explain_check(const typename D::instance& in, std::int32_t kind, int object, std::span<const int> values,
+                   check_explanation& e) {
+    std::int32_t k = 0;
+    for_each_type<typename D::checks>([&]<class C>(C*) {
+        if constexpr (explained_check<C, typename D::instance>)
+            if (k == kind) C::explain(in, object, values, e);
+        ++k;
+    });
+}
+
 } // namespace hybrid::model

@@ -3,6 +3,7 @@
 // place where user checks are called: it counts distinct computations, times
 // them, and turns an exception into a check_error naming the check and input.
 // A caller that evaluates many inputs in a row (Pre's tables) times them as one.
+// It also keeps the explanations of failures (model/check_explanation.hpp).
 #include <chrono>
 #include <cstdint>
 #include <span>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "../error.hpp"
+#include "../model/check_explanation.hpp"
 #include "../model/evaluate.hpp"
 #include "../model/ground.hpp"
 #include "../stats.hpp"
@@ -22,7 +24,9 @@ public:
     using instance = typename D::instance;
 
     check_cache(const instance& in, const model::ground_problem& g, statistics& stats)
-        : in_(&in), g_(&g), stats_(&stats) {
+        : in_(&in), g_(&g), stats_(&stats), explained_(g.checks.size()) {
+        for (std::size_t k = 0; k < g.check_names.size(); ++k)
+            explains_.push_back(model::explains_check<D>(static_cast<std::int32_t>(k)));
         std::vector<std::int32_t> slot_of_kind(g.check_names.size(), -1);
         std::vector<bool> independent(g.check_names.size(), false);
         std::size_t k = 0;
@@ -69,6 +73,43 @@ public:
     void add_time(std::int32_t c, double seconds) {
         stats_->checks[g_->checks[c].kind].seconds += seconds;
         stats_->ll_time += seconds;
+    }
+
+    /// Whether ground check c's type has an `explain` hook (model/check.hpp).
+    bool explains(std::int32_t c) const { return explains_[g_->checks[c].kind]; }
+
+    /// Requires: ground check c fails on `raw`. The inputs that fail for the
+    /// reason `raw` does: raw itself (an input that does not matter allows any
+    /// value), widened by the check's `explain` hook; computed once per distinct input.
+    const check_explanation& explanation(std::int32_t c, std::span<const int> raw) {
+        canonical_.assign(raw.begin(), raw.end());
+        const auto& gc = g_->checks[c];
+        gc.canonicalize(canonical_);
+        std::span<const int> values(canonical_);
+        const std::uint64_t k = key(c, values);
+        auto& known = explained_[c];
+        if (auto it = known.find(k); it != known.end()) return it->second;
+        domains_.clear();
+        for (const auto& x : gc.inputs) domains_.push_back(x.domain());
+        check_explanation e(domains_);
+        for (std::size_t i = 0; i < gc.inputs.size(); ++i) {
+            if (gc.relevant(i, values))
+                e.allow(i, values[i]);
+            else
+                e.allow_any(i);
+        }
+        if (explains_[gc.kind]) {
+            try {
+                model::explain_check<D>(*in_, gc.kind, gc.object, values, e);
+            } catch (const std::exception& ex) {
+                throw check_error("check '" + g_->check_names[gc.kind] + "' threw explaining " + describe(c, values) +
+                                  ": " + ex.what());
+            }
+#ifndef NDEBUG
+            sample_soundness(c, values, e);
+#endif
+        }
+        return known.emplace(k, std::move(e)).first->second;
     }
 
     /// Records results computed outside (a dedicated batch precomputation).
@@ -132,6 +173,34 @@ private:
         return r;
     }
 
+#ifndef NDEBUG
+    /// Debug builds try a few inputs of each new explanation: they must fail too.
+    void sample_soundness(std::int32_t c, std::span<const int> values, const check_explanation& e) {
+        std::vector<int> y(values.begin(), values.end());
+        for (int round = 0; round < 8; ++round) {
+            for (std::size_t i = 0; i < y.size(); ++i) {
+                const int options = e.count(i);
+                int pick = static_cast<int>(next_random() % static_cast<std::uint64_t>(options));
+                for (int v = 0; v < e.domain(i); ++v)
+                    if (e.allowed(i, v) && pick-- == 0) {
+                        y[i] = v;
+                        break;
+                    }
+            }
+            if (compute(c, y))
+                throw check_error("check '" + g_->check_names[g_->checks[c].kind] + "' explains its failure on " +
+                                  describe(c, values) + " with inputs that pass, e.g. " + describe(c, y));
+        }
+    }
+    std::uint64_t next_random() { // splitmix64: reproducible, no <random> state to carry
+        std::uint64_t z = (random_ += 0x9e3779b97f4a7c15ull);
+        z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+        z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+        return z ^ (z >> 31);
+    }
+    std::uint64_t random_ = 0;
+#endif
+
     bool compute(std::int32_t c, std::span<const int> values) const {
         const auto& gc = g_->checks[c];
         try {
@@ -151,6 +220,9 @@ private:
     std::vector<result_table> tables_;
     std::vector<std::uint64_t> space_;
     std::vector<int> canonical_;
+    std::vector<char> explains_;                                                  // per check kind
+    std::vector<std::unordered_map<std::uint64_t, check_explanation>> explained_; // per ground check
+    std::vector<std::int32_t> domains_;
 };
 
 } // namespace hybrid::strategy
