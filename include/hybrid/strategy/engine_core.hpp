@@ -25,6 +25,7 @@
 #include "../sat/solver.hpp"
 #include "check_cache.hpp"
 #include "context.hpp"
+#include "explanation_clause.hpp"
 #include "interleaved.hpp"
 #include "model_hook.hpp"
 #include "nogoods.hpp"
@@ -176,10 +177,26 @@ private:
         std::size_t n = 0;
         for_each_failure(kind, [&](std::int32_t c) {
             ++n;
-            stats_.checks[kind].nogoods += nogoods_.add({c, values_});
+            stats_.checks[kind].nogoods += nogoods_.add(forbidden(c));
             return true;
         });
         return n;
+    }
+    /// The nogood of ground check c failing on values_: the failing input, or
+    /// all that its explanation covers (when the check explains and the options allow).
+    nogood forbidden(std::int32_t c) {
+        const auto& gc = g_->checks[c];
+        nogood ng{c, {}};
+        if (opt_.check_explanations && cache_.explains(c)) {
+            // The candidate agrees with values_, so each widened disjunction is false in it.
+            explanation_clause(
+                gc, cache_.explanation(c, values_), values_, [](model::literal) { return true; }, ng.clause);
+            return ng;
+        }
+        for (auto gl : gc.guards) ng.clause.push_back(!gl);
+        for (std::size_t i = 0; i < gc.inputs.size(); ++i)
+            if (gc.relevant(i, values_)) ng.clause.push_back(detail::input_literal(gc.inputs[i], values_[i], false));
+        return ng;
     }
     std::uint64_t refuted_since_restart() const override { return refuted_since_restart_; }
 
@@ -195,7 +212,7 @@ private:
             s.add_clause(c);
         }
         const std::size_t n = only_applied ? nogoods_.applied() : nogoods_.all().size();
-        for (std::size_t k = 0; k < n; ++k) s.add_clause(nogood_store::clause(*g_, enc, nogoods_.all()[k], t));
+        for (std::size_t k = 0; k < n; ++k) s.add_clause(nogood_store::clause(enc, nogoods_.all()[k], t));
     }
 
     /// A fresh solver and encoding up to makespan n, with everything that must
@@ -208,7 +225,8 @@ private:
             interleaved_.assign(g_->check_names.size(), 0);
             lookahead_.assign(g_->check_names.size(), 0);
             hooks_.interleave(hooks_.policies, *this);
-            propagator_ = std::make_unique<check_propagator<D>>(*g_, cache_, interleaved_, lookahead_);
+            propagator_ =
+                std::make_unique<check_propagator<D>>(*g_, cache_, interleaved_, lookahead_, opt_.check_explanations);
             propagator_->on_total_assignment(on_model, this);
         } else {
             propagator_ = std::make_unique<model_hook>(model_hook{on_model, this});
@@ -276,7 +294,7 @@ private:
     next_step apply_new_nogoods() {
         for (std::size_t k = nogoods_.applied(); k < nogoods_.all().size(); ++k)
             for (int t = 0; t < states_; ++t)
-                solver_->add_clause_during_search(nogood_store::clause(*g_, *encoder_, nogoods_.all()[k], t),
+                solver_->add_clause_during_search(nogood_store::clause(*encoder_, nogoods_.all()[k], t),
                                                   sat::clause_kind::permanent);
         nogoods_.mark_applied();
         return next_step::resume;

@@ -5,8 +5,9 @@
 // its guards hold; an input that does not matter — check_input::relevant_if —
 // needs no value) the check is evaluated — cached — and a failure becomes the
 // nogood over exactly the literals of the inputs that matter, a conflict the search backjumps
-// from. With look-ahead, a slot with one input left rules out the failing
-// values of that input by propagation. Total assignments are vetted too, and
+// from; the inputs that a check's `explain` hook says do not matter to the
+// failure (model/check.hpp) leave the nogood, so that it rules out more. With look-ahead, a slot
+// with one input left rules out the failing values of that input by propagation. Total assignments are vetted too, and
 // then handed to the engine (on_total_assignment), which enumerates plans
 // inside one search instead of restarting it after each one.
 #include <cstdint>
@@ -16,15 +17,21 @@
 #include "../encode/encoder.hpp"
 #include "../sat/types.hpp"
 #include "check_cache.hpp"
+#include "explanation_clause.hpp"
 #include "pre.hpp"
 
 namespace hybrid::strategy {
 
 template <class D> class check_propagator {
 public:
+    /// `explain`: widen the nogoods of the checks that have an `explain` hook.
     check_propagator(const model::ground_problem& g, check_cache<D>& cache, std::vector<char> interleaved,
-                     std::vector<char> lookahead)
-        : g_(&g), cache_(&cache), interleaved_(std::move(interleaved)), lookahead_(std::move(lookahead)) {}
+                     std::vector<char> lookahead, bool explain = true)
+        : g_(&g), cache_(&cache), interleaved_(std::move(interleaved)), lookahead_(std::move(lookahead)) {
+        for (std::size_t k = 0; k < g.check_names.size(); ++k) explain_.push_back(0);
+        for (std::int32_t c = 0; c < static_cast<std::int32_t>(g.checks.size()); ++c)
+            if (explain && cache.explains(c)) explain_[g.checks[c].kind] = 1;
+    }
 
     /// Watch the checks of state t (call once per state, in order).
     template <class Solver> void add_state(Solver& s, const encode::encoder& enc, int t) {
@@ -186,9 +193,25 @@ private:
             for (int i = 0; i < m; ++i)
                 if (i != last && gc.relevant(i, vals_)) clause_.push_back(~input_lit(sl, i, vals_[i]));
         };
+        // The explained nogood of the complete (failing) vals_: the inputs the
+        // explanation drops leave it, the others enter as their values (a
+        // learnt clause with a disjunction of atoms per input costs more
+        // conflicts than it saves: docs/results.md). The unknown input of a
+        // look-ahead enters as its tried value, unless it is dropped.
+        auto explained_nogood = [&] {
+            auto is_false = [&](model::literal l) {
+                return s.value(encoder_->state_lit(sl.state, l)) == sat::lbool::false_;
+            };
+            explanation_clause(gc, cache_->explanation(sl.check, vals_), vals_, is_false, lits_, false);
+            clause_.clear();
+            for (auto l : lits_) clause_.push_back(encoder_->state_lit(sl.state, l));
+        };
         if (last < 0) {
             if (cache_->feasible(sl.check, vals_)) return false;
-            nogood_prefix();
+            if (explain_[gc.kind])
+                explained_nogood();
+            else
+                nogood_prefix();
             s.add_clause_during_search(clause_);
             ++nogoods_[gc.kind];
             return true;
@@ -198,27 +221,42 @@ private:
             if (s.value(option) == sat::lbool::false_) continue;
             vals_[last] = v;
             bool ok = cache_->feasible(sl.check, vals_);
-            if (!ok) nogood_prefix(); // with the tried value: it decides which inputs matter
+            if (!ok) { // with the tried value: it decides which inputs matter
+                if (explain_[gc.kind])
+                    explained_nogood();
+                else {
+                    nogood_prefix();
+                    clause_.push_back(~option);
+                }
+            }
             vals_[last] = -1;
             if (ok) continue;
-            clause_.push_back(~option);
             s.add_clause_during_search(clause_);
             ++nogoods_[gc.kind];
-            if (s.value(option) == sat::lbool::true_) return true;
+            if (s.value(option) == sat::lbool::true_ || falsified(s)) return true;
         }
         return false;
+    }
+
+    /// Whether every literal of clause_ is false: a conflict.
+    template <class Solver> bool falsified(Solver& s) const {
+        for (auto l : clause_)
+            if (s.value(l) != sat::lbool::false_) return false;
+        return true;
     }
 
     const model::ground_problem* g_;
     check_cache<D>* cache_;
     const encode::encoder* encoder_ = nullptr;
     std::vector<char> interleaved_, lookahead_;
+    std::vector<char> explain_; // per check kind
     std::vector<slot> slots_;
     std::vector<int> values_;
     std::vector<std::vector<watcher>> watchers_;
     std::vector<trail_entry> trail_;
     std::vector<std::int32_t> queue_;
     std::vector<sat::lit> clause_;
+    std::vector<model::literal> lits_;
     std::vector<int> vals_;
     std::vector<std::uint64_t> nogoods_ = std::vector<std::uint64_t>(interleaved_.size(), 0);
     bool (*on_total_)(void*) = nullptr; // a plain call, no std::function on every model

@@ -1,20 +1,28 @@
 #pragma once
 // Inputs of a check forbidden in every state (Replan's constraints): kept
 // across restarts, each added once, and turned into one clause per state.
+#include <algorithm>
 #include <cstdint>
 #include <set>
 #include <vector>
 
 #include "../encode/encoder.hpp"
 #include "../model/ground.hpp"
-#include "pre.hpp"
 
 namespace hybrid::strategy {
 
+/// A forbidden set of inputs of one ground check, as its clause over one state
+/// (explanation_clause.hpp): the negated guards and the inputs' literals.
 struct nogood {
-    std::int32_t check;      ///< the ground check
-    std::vector<int> values; ///< canonical input values
-    auto operator<=>(const nogood&) const = default;
+    std::int32_t check;                 ///< the ground check
+    std::vector<model::literal> clause; ///< over one state
+    bool operator<(const nogood& o) const {
+        if (check != o.check) return check < o.check;
+        return std::lexicographical_compare(clause.begin(), clause.end(), o.clause.begin(), o.clause.end(),
+                                            [](model::literal a, model::literal b) {
+                                                return a.index != b.index ? a.index < b.index : a.negated < b.negated;
+                                            });
+    }
 };
 
 class nogood_store {
@@ -32,14 +40,10 @@ public:
     void mark_none_applied() { applied_ = 0; }
 
     /// "Not these inputs in state t".
-    static std::vector<sat::lit> clause(const model::ground_problem& g, const encode::encoder& enc, const nogood& ng,
-                                        int t) {
-        const auto& gc = g.checks[ng.check];
+    static std::vector<sat::lit> clause(const encode::encoder& enc, const nogood& ng, int t) {
         std::vector<sat::lit> c;
-        for (auto gl : gc.guards) c.push_back(~enc.state_lit(t, gl));
-        for (std::size_t i = 0; i < gc.inputs.size(); ++i)
-            if (gc.relevant(i, ng.values))
-                c.push_back(~enc.state_lit(t, detail::input_literal(gc.inputs[i], ng.values[i], true)));
+        c.reserve(ng.clause.size());
+        for (auto l : ng.clause) c.push_back(enc.state_lit(t, l));
         return c;
     }
 

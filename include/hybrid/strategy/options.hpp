@@ -44,6 +44,10 @@ struct solve_options {
     /// Add the reachability bounds' units to the SAT encoding (encode/reachability_units.hpp):
     /// implied clauses, the same plans; false gives the paper's encoding as it is.
     bool reachability_units = true;
+    /// Widen the nogoods of the checks that explain their failures (the `explain`
+    /// hook of model/check.hpp) in Interleaved and Replan: the same plans; false
+    /// gives one nogood per failing input.
+    bool check_explanations = true;
     const std::atomic<bool>* interrupt = nullptr; ///< set it to stop the run (partial statistics)
     /// The SAT search's knobs (seed, restarts, phase); its limits are set from the fields above.
     sat::config sat = {};
