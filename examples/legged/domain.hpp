@@ -98,6 +98,27 @@ struct balance {
             if (v[l]) feet[n++] = in.cell_at(v[4 + l]);
         return legged::balanced(std::span<const cell>(feet.data(), n), in.cell_at(v[8]));
     }
+    /// A failure holds for every input with the same CM whose grounded legs
+    /// all lie in the closed half-plane through the CM that holds today's
+    /// (failing_half_plane): lifting a leg never brings balance, so a grounded
+    /// leg may be grounded or not and stand on any cell of the half-plane; a
+    /// lifted leg stays lifted, unless the half-plane holds the whole grid.
+    static void explain(const instance& in, int, std::span<const int> v, hybrid::check_explanation& e) {
+        std::array<cell, 4> feet;
+        std::size_t n = 0;
+        for (int l = 0; l < 4; ++l)
+            if (v[l]) feet[n++] = in.cell_at(v[4 + l]);
+        const cell cm = in.cell_at(v[8]);
+        const half_plane h = legged::failing_half_plane(in, std::span<const cell>(feet.data(), n), cm);
+        bool whole_grid = true;
+        for (int c = 0; c < in.cells(); ++c) whole_grid = whole_grid && h.contains(cm, in.cell_at(c));
+        for (int l = 0; l < 4; ++l) {
+            if (!v[l] && !whole_grid) continue;
+            e.allow_any(l);
+            for (int c = 0; c < in.cells(); ++c)
+                if (h.contains(cm, in.cell_at(c))) e.allow(4 + l, c);
+        }
+    }
 };
 
 struct domain {
