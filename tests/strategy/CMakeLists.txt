@@ -1,3 +1,3 @@
 hybrid_add_tests(strategy combinations.cpp engine.cpp empty_steps.cpp diagnose.cpp composition.cpp
-  result_table.cpp)
+  explanations.cpp result_table.cpp)
 hybrid_add_slow_test(strategy_combinations)
