@@ -1,6 +1,6 @@
 // Explanations of check failures (the `explain` hook of model/check.hpp) off
 // and on, side by side in one process: each legged instance file under INT,
-// PRE+INT (ALL), REPL (FIRST and ALL), once per seed, the two settings one
+// PRE+INT, INT-LA (ALL), REPL (FIRST and ALL), once per seed, the two settings one
 // after the other (off first, then on). One line per instance, configuration and seed:
 //   instance config mode seed plans off_s on_s off_conflicts on_conflicts
 // and a last line per configuration and mode with the geometric means of
@@ -98,6 +98,8 @@ int main(int argc, char** argv) {
                                                                                        seeds, timeout);
         compare<planner<legged::domain, Pre<leg_reach>, Interleaved<balance>>>(in, name, "leg=pre,bal=int", mode::all,
                                                                                seeds, timeout);
+        compare<planner<legged::domain, Interleaved<leg_reach, lookahead::on>, Interleaved<balance, lookahead::on>>>(
+            in, name, "all=int-la", mode::all, seeds, timeout);
         compare<planner<legged::domain, Replan<leg_reach>, Replan<balance>>>(in, name, "all=repl", mode::first, seeds,
                                                                              timeout);
         compare<planner<legged::domain, Replan<leg_reach>, Replan<balance>>>(in, name, "all=repl", mode::all, seeds,
