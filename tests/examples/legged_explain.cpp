@@ -137,6 +137,7 @@ TEST_CASE("balance explanations are sound on the shipped instances (sampled)", "
             ++explained;
             const auto e = explain(in, v);
             REQUIRE(e.covers(v));
+            int passing = 0;
             for (int sample = 0; sample < 200; ++sample) {
                 std::array<int, inputs> y{};
                 for (int i = 0; i < inputs; ++i) {
@@ -145,8 +146,9 @@ TEST_CASE("balance explanations are sound on the shipped instances (sampled)", "
                         if (e.allowed(i, x)) options.push_back(x);
                     y[i] = options[random() % options.size()];
                 }
-                REQUIRE_FALSE(balance::feasible(in, 0, y));
+                passing += balance::feasible(in, 0, y);
             }
+            REQUIRE(passing == 0);
         }
         CHECK(explained > 0);
     }
