@@ -6,10 +6,11 @@
 // needs no value) the check is evaluated — cached — and a failure becomes the
 // nogood over exactly the literals of the inputs that matter, a conflict the search backjumps
 // from; the inputs that a check's `explain` hook says do not matter to the
-// failure (model/check.hpp) leave the nogood, so that it rules out more. With look-ahead, a slot
-// with one input left rules out the failing values of that input by propagation. Total assignments are vetted too, and
-// then handed to the engine (on_total_assignment), which enumerates plans
-// inside one search instead of restarting it after each one.
+// failure (model/check.hpp) leave the nogood, so that it rules out more. With
+// look-ahead, a slot with one input left rules out the failing values of that
+// input by propagation. Total assignments are vetted too, and then handed to
+// the engine (on_total_assignment), which enumerates plans inside one search
+// instead of restarting it after each one.
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -199,10 +200,8 @@ private:
         // conflicts than it saves: docs/results.md). The unknown input of a
         // look-ahead enters as its tried value, unless it is dropped.
         auto explained_nogood = [&] {
-            auto is_false = [&](model::literal l) {
-                return s.value(encoder_->state_lit(sl.state, l)) == sat::lbool::false_;
-            };
-            explanation_clause(gc, cache_->explanation(sl.check, vals_), vals_, is_false, lits_, false);
+            const auto no_disjunctions = [](model::literal) { return false; }; // never asked: disjunctions off
+            explanation_clause(gc, cache_->explanation(sl.check, vals_), vals_, no_disjunctions, lits_, false);
             clause_.clear();
             for (auto l : lits_) clause_.push_back(encoder_->state_lit(sl.state, l));
         };
