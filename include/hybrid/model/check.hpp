@@ -28,7 +28,8 @@
 // fails too. The nogoods built from the failure then rule out more inputs at
 // once: an input that allows every value leaves the nogood (Interleaved and
 // Replan); one that allows several values adds the others as a disjunction
-// (Replan's forbidden inputs; Interleaved keeps it as its value). Without the
+// (Replan's forbidden inputs; Interleaved keeps it as its value); the guards
+// always stay, since the check applies only where they hold. Without the
 // hook, or with solve_options::check_explanations off, a nogood is the failing
 // input. Debug builds try a few covered inputs of each explanation.
 #include <concepts>
