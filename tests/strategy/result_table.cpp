@@ -42,6 +42,7 @@ TEST_CASE("result_table: a small input space, flat from the start") {
 
 TEST_CASE("result_table: a large input space, open addressing through several growths") {
     agrees_with_map(std::uint64_t{1} << 40, 20000, -1, 3);
+    agrees_with_map(UINT64_MAX, 20000, -1, 7);                    // the largest space the cache indexes
     agrees_with_map(result_table::dense_limit + 1, 20000, -1, 4); // keys collide often
 }
 

@@ -35,8 +35,7 @@ public:
         for (const auto& c : g.checks) {
             std::uint64_t space = 1;
             for (const auto& x : c.inputs) {
-                // Below 2^63: result_table keeps a key and its result in one word.
-                if (space > (std::uint64_t{1} << 62) / static_cast<std::uint64_t>(x.domain()))
+                if (space > UINT64_MAX / static_cast<std::uint64_t>(x.domain()))
                     throw usage_error("check '" + g.check_names[c.kind] + "': its input space is too large to index");
                 space *= static_cast<std::uint64_t>(x.domain());
             }
