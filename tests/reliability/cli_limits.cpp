@@ -115,13 +115,14 @@ TEST_CASE("hybrid-plan: SIGINT prints the statistics and exits with 130", "[reli
 }
 
 TEST_CASE("hybrid-plan: --memory-limit stops cleanly with partial statistics", "[reliability][limits][cli]") {
-    const std::string big = enlarged("manipulation/rm-01.json", 60);
-    const auto r = run("--instance " + big + " --strategy rob=pre --mode first --memory-limit 200");
+    // A 60x60 legged grid with Pre on the legs passes 250 MB within 5 s.
+    const std::string big = enlarged("legged/ll-01.json", 60);
+    const auto r = run("--instance " + big + " --strategy leg=pre --mode first --memory-limit 100");
     CHECK(r.exit_code == 4);
     REQUIRE(r.report.is_object());
     CHECK(r.report["memory_out"] == true);
     CHECK(r.report["partial"] == true);
-    CHECK(r.report["instance"] == "rm-01");
+    CHECK(r.report["instance"] == "ll-01");
     std::filesystem::remove(big);
 }
 
