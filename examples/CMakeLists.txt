@@ -6,6 +6,18 @@ foreach(domain legged manipulation)
   target_include_directories(hybrid_${domain}_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
 
+# hybrid_compiled_engines(TARGET DOMAIN...) — TARGET takes the engines of each DOMAIN
+# from hybrid_DOMAIN_planners instead of instantiating them in each of its units (a
+# unit that plans on a domain spends half its build on them): DOMAIN/planners.hpp, their
+# extern declarations, is included ahead of each unit (-include). The sources stay as a
+# user writes them: the documentation's snippets, the fuzz targets that libFuzzer builds.
+function(hybrid_compiled_engines target)
+  foreach(domain ${ARGN})
+    target_link_libraries(${target} PRIVATE hybrid_${domain}_planners)
+    target_compile_options(${target} PRIVATE "SHELL:-include ${domain}/planners.hpp")
+  endforeach()
+endfunction()
+
 file(GLOB hybrid_example_dirs LIST_DIRECTORIES true RELATIVE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir ${hybrid_example_dirs})
   if(IS_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/${dir} AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${dir}/CMakeLists.txt)

@@ -17,6 +17,13 @@ foreach(page ${hybrid_doc_pages})
   add_executable(docs_${name} ${unit})
   target_link_libraries(docs_${name} PRIVATE hybrid_dev hybrid::tools)
   target_include_directories(docs_${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tools)
+  # A page that plans on an example domain runs the engines compiled with its planners.
+  file(READ ${unit} code)
+  foreach(domain legged manipulation)
+    if(code MATCHES "#include \"${domain}/")
+      hybrid_compiled_engines(docs_${name} ${domain})
+    endif()
+  endforeach()
   add_test(NAME docs.${name} COMMAND docs_${name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endforeach()
 

@@ -4,7 +4,8 @@ hybrid_add_test(render render.cpp)
 target_include_directories(render PRIVATE ${PROJECT_SOURCE_DIR}/tools)
 
 add_executable(render_make_page make_page.cpp)
-target_link_libraries(render_make_page PRIVATE hybrid_dev nlohmann_json::nlohmann_json)
+target_link_libraries(render_make_page PRIVATE hybrid_dev nlohmann_json::nlohmann_json hybrid_legged_planners
+  hybrid_manipulation_planners)
 target_include_directories(render_make_page PRIVATE ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tools)
 
 foreach(domain_name legged/ll-02 manipulation/rm-02)

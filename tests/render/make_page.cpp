@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "legged/load.hpp"
+#include "legged/planners.hpp"
 #include "manipulation/load.hpp"
+#include "manipulation/planners.hpp"
 #include "render/render.hpp"
 
 namespace {

@@ -8,7 +8,9 @@
 #include <sstream>
 
 #include "legged/load.hpp"
+#include "legged/planners.hpp"
 #include "manipulation/load.hpp"
+#include "manipulation/planners.hpp"
 #include "render/render.hpp"
 #include "support/data.hpp"
 
