@@ -82,11 +82,9 @@ public:
     /// reason `raw` does: raw itself (an input that does not matter allows any
     /// value), widened by the check's `explain` hook; computed once per distinct input.
     const check_explanation& explanation(std::int32_t c, std::span<const int> raw) {
-        canonical_.assign(raw.begin(), raw.end());
         const auto& gc = g_->checks[c];
-        gc.canonicalize(canonical_);
+        const std::uint64_t k = canonical_key(c, raw);
         std::span<const int> values(canonical_);
-        const std::uint64_t k = key(c, values);
         auto& known = explained_[c];
         if (auto it = known.find(k); it != known.end()) return it->second;
         domains_.clear();
@@ -142,12 +140,17 @@ public:
     }
 
 private:
-    bool lookup(std::int32_t c, std::span<const int> raw, bool timed) {
+    /// The key of raw's canonical form, which it leaves in canonical_.
+    std::uint64_t canonical_key(std::int32_t c, std::span<const int> raw) {
         canonical_.assign(raw.begin(), raw.end());
         g_->checks[c].canonicalize(canonical_);
+        return key(c, canonical_);
+    }
+
+    bool lookup(std::int32_t c, std::span<const int> raw, bool timed) {
+        const std::uint64_t k = canonical_key(c, raw);
         std::span<const int> values(canonical_);
         auto& table = tables_[slot_[c]];
-        const std::uint64_t k = key(c, values);
         auto& st = stats_->checks[g_->checks[c].kind];
         if (const int known = table.find(k); known >= 0) {
             ++st.cache_hits;

@@ -28,8 +28,8 @@ public:
     /// `explain`: widen the nogoods of the checks that have an `explain` hook.
     check_propagator(const model::ground_problem& g, check_cache<D>& cache, std::vector<char> interleaved,
                      std::vector<char> lookahead, bool explain = true)
-        : g_(&g), cache_(&cache), interleaved_(std::move(interleaved)), lookahead_(std::move(lookahead)) {
-        for (std::size_t k = 0; k < g.check_names.size(); ++k) explain_.push_back(0);
+        : g_(&g), cache_(&cache), interleaved_(std::move(interleaved)), lookahead_(std::move(lookahead)),
+          explain_(g.check_names.size(), 0) {
         for (std::int32_t c = 0; c < static_cast<std::int32_t>(g.checks.size()); ++c)
             if (explain && cache.explains(c)) explain_[g.checks[c].kind] = 1;
     }

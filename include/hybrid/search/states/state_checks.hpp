@@ -30,8 +30,7 @@ public:
 
     state_checks(const typename D::instance& in, const model::ground_problem& g, const model::state_variables& vars,
                  const strategy::strategy_table& strat, strategy::check_cache<D>& cache)
-        : in_(&in), g_(&g), vars_(&vars), strat_(&strat), cache_(&cache), nogoods_(g.checks.size()),
-          tables_(g.checks.size()) {
+        : in_(&in), g_(&g), vars_(&vars), strat_(&strat), cache_(&cache), nogoods_(g.checks.size()) {
         for (const auto& c : g.checks) {
             std::vector<model::var_test> guards;
             for (auto l : c.guards) guards.push_back(vars.test(l));
@@ -57,10 +56,11 @@ public:
     }
 
     /// Precomputes the tables of the Pre checks (limits: called before each input).
+    /// The cache keeps every result; passes reads them there.
     template <class CheckLimits> void precompute(std::uint64_t limit, CheckLimits&& check_limits) {
         for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c)
             if (kind(c) == strategy_kind::pre)
-                tables_[c] = strategy::precompute_table<D>(*in_, *g_, *cache_, c, limit, check_limits);
+                (void)strategy::precompute_table<D>(*in_, *g_, *cache_, c, limit, check_limits);
     }
 
     /// The checks applied when a state is generated: Pre, Interleaved, Replan's
@@ -74,7 +74,10 @@ public:
             if (!applies(c, v)) continue;
             read(c, v);
             if (k == strategy_kind::pre) {
-                if (!tables_[c][cache_->key(c, values_)]) return false;
+                bool ok = false;
+                [[maybe_unused]] const bool known = cache_->cached(c, cache_->key(c, values_), ok);
+                assert(known && "precompute ran: the cache holds every input of a Pre check");
+                if (!ok) return false;
             } else if (k == strategy_kind::interleaved) {
                 if (!cache_->feasible(c, values_)) return false;
             } else if (nogoods_[c].count(cache_->key(c, values_))) {
@@ -138,7 +141,6 @@ private:
     std::vector<std::vector<reader>> readers_;
     std::vector<std::vector<std::int32_t>> vars_read_;
     std::vector<std::unordered_set<std::uint64_t>> nogoods_;
-    std::vector<std::vector<std::uint8_t>> tables_;
     std::vector<int> values_;
 };
 
