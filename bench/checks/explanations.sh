@@ -8,6 +8,6 @@ seeds=${2:-2}
 timeout=${3:-20}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-g++ -std=c++20 -O2 -DNDEBUG -I"$root/include" -I"$root/examples" \
+g++ -std=c++20 -O2 -DNDEBUG -I"$root/include" -I"$root/examples" -I"$root/bench" \
   "$root/bench/checks/explanations_bench.cpp" -o "$out/explanations_bench"
 "$out/explanations_bench" "$seeds" "$timeout" "$examples"/legged/instances/ll-*.json

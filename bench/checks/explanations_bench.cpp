@@ -9,29 +9,22 @@
 // disagreement prints MISMATCH and makes the exit status 1.
 //   explanations_bench SEEDS TIMEOUT FILE...
 // EXPLANATIONS_BENCH_ONLY="all=repl first;all=int all" runs only those configurations and modes.
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
 #include <set>
 #include <string>
-#include <vector>
 
 #include <hybrid/plan.hpp>
 
+#include "common/off_on.hpp"
 #include "legged/domain.hpp"
 #include "legged/load.hpp"
 
 namespace {
 
-struct means {
-    double log_time = 0, log_conflicts = 0;
-    int n = 0, off_timeouts = 0, on_timeouts = 0;
-};
-
 int status = 0;
-std::map<std::string, means> summary;
+bench::off_on_summary summary;
 
 template <class P>
 void compare(const typename P::instance_type& in, const std::string& name, const char* config, hybrid::mode mode,
@@ -66,32 +59,21 @@ void compare(const typename P::instance_type& in, const std::string& name, const
                     on.timed_out ? "*" : " ", static_cast<unsigned long long>(off.conflicts),
                     static_cast<unsigned long long>(on.conflicts));
         std::fflush(stdout);
-        auto& m = summary[key];
-        m.off_timeouts += off.timed_out;
-        m.on_timeouts += on.timed_out;
-        if (done && off.time_all > 0.1) {
-            m.log_time += std::log(off.time_all / on.time_all);
-            m.log_conflicts += std::log((off.conflicts + 1.0) / (on.conflicts + 1.0));
-            ++m.n;
-        }
+        summary.add(key, off, on);
     }
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 4) {
-        std::fprintf(stderr, "usage: explanations_bench SEEDS TIMEOUT FILE...\n");
-        return 2;
-    }
-    const int seeds = std::atoi(argv[1]);
-    const double timeout = std::atof(argv[2]);
+    const auto args = bench::parse_off_on(argc, argv, "explanations_bench");
+    const int seeds = args.seeds;
+    const double timeout = args.timeout;
     using namespace hybrid;
     using legged::balance;
     using legged::leg_reach;
     std::printf("instance config        mode  seed  plans    off_s     on_s  off_confl  on_confl   (*: timed out)\n");
-    for (int k = 3; k < argc; ++k) {
-        const std::filesystem::path file = argv[k];
+    for (const std::filesystem::path file : args.files) {
         const std::string name = file.stem().string();
         const auto in = legged::load_instance(file.string());
         compare<planner<legged::domain, Interleaved<leg_reach>, Interleaved<balance>>>(in, name, "all=int", mode::all,
@@ -105,10 +87,6 @@ int main(int argc, char** argv) {
         compare<planner<legged::domain, Replan<leg_reach>, Replan<balance>>>(in, name, "all=repl", mode::all, seeds,
                                                                              timeout);
     }
-    for (const auto& [key, m] : summary)
-        std::printf("geomean %s: time off/on %.2fx, conflicts off/on %.2fx over %d runs over 0.1 s; timed out "
-                    "%d off, %d on\n",
-                    key.c_str(), m.n ? std::exp(m.log_time / m.n) : 1.0, m.n ? std::exp(m.log_conflicts / m.n) : 1.0,
-                    m.n, m.off_timeouts, m.on_timeouts);
+    summary.print();
     return status;
 }

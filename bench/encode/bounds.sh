@@ -8,6 +8,6 @@ seeds=${2:-3}
 timeout=${3:-60}
 out=$(mktemp -d)
 trap 'rm -rf "$out"' EXIT
-g++ -std=c++20 -O2 -DNDEBUG -I"$root/include" -I"$root/examples" -I/usr/include/eigen3 \
+g++ -std=c++20 -O2 -DNDEBUG -I"$root/include" -I"$root/examples" -I"$root/bench" -I/usr/include/eigen3 \
   "$root/bench/encode/bounds_bench.cpp" -o "$out/bounds_bench"
 "$out/bounds_bench" "$seeds" "$timeout" "$examples"/legged/instances/*.json "$examples"/manipulation/instances/*.json

@@ -7,16 +7,14 @@
 // of the conflict ratio. Plans must agree (the units are implied clauses); a
 // disagreement prints MISMATCH and makes the exit status 1.
 //   bounds_bench SEEDS TIMEOUT FILE...
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <map>
 #include <string>
-#include <vector>
 
 #include <hybrid/plan.hpp>
 
+#include "common/off_on.hpp"
 #include "legged/domain.hpp"
 #include "legged/load.hpp"
 #include "manipulation/domain.hpp"
@@ -24,13 +22,8 @@
 
 namespace {
 
-struct means {
-    double log_time = 0, log_conflicts = 0;
-    int n = 0;
-};
-
 int status = 0;
-std::map<std::string, means> summary;
+bench::off_on_summary summary;
 
 template <class P>
 void compare(const typename P::instance_type& in, const std::string& name, const char* config, int seeds,
@@ -54,28 +47,19 @@ void compare(const typename P::instance_type& in, const std::string& name, const
                     static_cast<unsigned long long>(on.plans), off.time_all, on.time_all,
                     static_cast<unsigned long long>(off.conflicts), static_cast<unsigned long long>(on.conflicts),
                     done ? "" : " (timed out)");
-        if (done && off.time_all > 0.1) {
-            auto& m = summary[config];
-            m.log_time += std::log(off.time_all / on.time_all);
-            m.log_conflicts += std::log((off.conflicts + 1.0) / (on.conflicts + 1.0));
-            ++m.n;
-        }
+        summary.add(config, off, on);
     }
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
-    if (argc < 4) {
-        std::fprintf(stderr, "usage: bounds_bench SEEDS TIMEOUT FILE...\n");
-        return 2;
-    }
-    const int seeds = std::atoi(argv[1]);
-    const double timeout = std::atof(argv[2]);
+    const auto args = bench::parse_off_on(argc, argv, "bounds_bench");
+    const int seeds = args.seeds;
+    const double timeout = args.timeout;
     using namespace hybrid;
     std::printf("instance config           seed  plans     off_s      on_s  off_confl  on_confl\n");
-    for (int k = 3; k < argc; ++k) {
-        const std::filesystem::path file = argv[k];
+    for (const std::filesystem::path file : args.files) {
         const std::string name = file.stem().string();
         if (name.rfind("ll-", 0) == 0) {
             const auto in = legged::load_instance(file.string());
@@ -91,9 +75,6 @@ int main(int argc, char** argv) {
                 in, name, "all=pre", seeds, timeout);
         }
     }
-    for (const auto& [config, m] : summary)
-        if (m.n)
-            std::printf("geomean %s: time off/on %.2fx, conflicts off/on %.2fx over %d runs over 0.1 s\n",
-                        config.c_str(), std::exp(m.log_time / m.n), std::exp(m.log_conflicts / m.n), m.n);
+    summary.print();
     return status;
 }
