@@ -1,6 +1,7 @@
 # Each example domain's planners (every composition, hybrid::make_planner),
-# compiled once for the tools and the tests that choose a planner at run time.
-foreach(domain legged manipulation)
+# compiled once for the tools and the tests that choose a planner at run time;
+# the tutorial's fetch domain's for the tests and snippets that plan on it.
+foreach(domain legged manipulation tutorial)
   add_library(hybrid_${domain}_planners STATIC ${domain}/planners.cpp)
   target_link_libraries(hybrid_${domain}_planners PRIVATE hybrid_dev PUBLIC hybrid::hybrid)
   target_include_directories(hybrid_${domain}_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

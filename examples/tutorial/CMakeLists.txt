@@ -1,5 +1,6 @@
 add_executable(tutorial main.cpp)
 target_link_libraries(tutorial PRIVATE hybrid_dev)
+hybrid_compiled_engines(tutorial tutorial)
 if(HYBRID_BUILD_TESTS)
   add_test(NAME example.tutorial COMMAND tutorial)
 endif()

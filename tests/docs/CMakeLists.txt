@@ -19,7 +19,7 @@ foreach(page ${hybrid_doc_pages})
   target_include_directories(docs_${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tools)
   # A page that plans on an example domain runs the engines compiled with its planners.
   file(READ ${unit} code)
-  foreach(domain legged manipulation)
+  foreach(domain legged manipulation tutorial)
     if(code MATCHES "#include \"${domain}/")
       hybrid_compiled_engines(docs_${name} ${domain})
     endif()
