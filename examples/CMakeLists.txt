@@ -8,8 +8,8 @@ foreach(domain legged manipulation tutorial)
 endforeach()
 
 # hybrid_compiled_engines(TARGET DOMAIN...) — TARGET takes the engines of each DOMAIN
-# from hybrid_DOMAIN_planners instead of instantiating them in each of its units (a
-# unit that plans on a domain spends half its build on them): DOMAIN/planners.hpp, their
+# from hybrid_DOMAIN_planners instead of instantiating them in each of its units (the
+# viewer's test unit: 32.5 CPU-s with its own, 24.8 without): DOMAIN/planners.hpp, their
 # extern declarations, is included ahead of each unit (-include). The sources stay as a
 # user writes them: the documentation's snippets, the fuzz targets that libFuzzer builds.
 function(hybrid_compiled_engines target)
