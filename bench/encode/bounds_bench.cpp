@@ -8,7 +8,6 @@
 // disagreement prints MISMATCH and makes the exit status 1.
 //   bounds_bench SEEDS TIMEOUT FILE...
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
 #include <string>
 
