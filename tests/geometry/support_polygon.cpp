@@ -1,9 +1,16 @@
+#include <hybrid/geometry/support_hull.hpp>
 #include <hybrid/geometry/support_polygon.hpp>
 
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <random>
 #include <vector>
+
+#ifndef BOOST_ALLOW_DEPRECATED_HEADERS
+#define BOOST_ALLOW_DEPRECATED_HEADERS // Boost 1.74's Boost.Math, as in support_hull.hpp
+#endif
+#include <boost/geometry/algorithms/within.hpp>
 
 // A namespace per file: the folder's tests build as one unit.
 namespace support_polygon_test {
@@ -12,7 +19,73 @@ using P = std::array<double, 2>;
 
 namespace {
 bool inside(std::vector<P> feet, P point) { return strictly_inside_support(feet, point); }
+
+// The independent answer: Boost.Geometry's hull of the feet, then `within` (strict), with
+// the hull that has no interior (fewer than three feet, all collinear) containing nothing.
+bool inside_by_hull(const std::vector<P>& feet, P point) {
+    namespace bg = boost::geometry;
+    if (feet.size() < 3) return false;
+    bool has_interior = false;
+    for (std::size_t i = 1; i < feet.size(); ++i)
+        for (std::size_t j = i + 1; j < feet.size(); ++j)
+            has_interior = has_interior || (feet[i][0] - feet[0][0]) * (feet[j][1] - feet[0][1]) !=
+                                               (feet[i][1] - feet[0][1]) * (feet[j][0] - feet[0][0]);
+    if (!has_interior) return false;
+    using point_xy = bg::model::d2::point_xy<double>;
+    bg::model::multi_point<point_xy> points;
+    for (const P& f : feet) points.emplace_back(f[0], f[1]);
+    bg::model::ring<point_xy> hull;
+    bg::convex_hull(points, hull);
+    return bg::within(point_xy(point[0], point[1]), hull);
+}
 } // namespace
+
+TEST_CASE("the half-plane test answers as Boost.Geometry's hull and within", "[geometry][support_polygon]") {
+    // Every placement of up to four feet on a 4x3 grid, against every point of a 6x5
+    // grid around it (points outside, on edges, at vertices, inside), as the legged
+    // domain's four legs and CM take them.
+    std::vector<P> cells;
+    for (int x = 0; x < 4; ++x)
+        for (int y = 0; y < 3; ++y) cells.push_back({double(x), double(y)});
+    std::size_t cases = 0, insides = 0;
+    std::vector<P> feet;
+    const auto against_every_point = [&] {
+        for (int x = -1; x < 5; ++x)
+            for (int y = -1; y < 4; ++y) {
+                const P point{double(x), double(y)};
+                const bool expected = inside_by_hull(feet, point);
+                if (strictly_inside_support(feet, point) != expected) {
+                    CAPTURE(feet, point);
+                    CHECK(strictly_inside_support(feet, point) == expected);
+                }
+                ++cases;
+                insides += expected;
+            }
+    };
+    const auto place = [&](auto&& self, std::size_t k) -> void {
+        against_every_point();
+        if (k == 4) return;
+        for (const P& c : cells) {
+            feet.push_back(c);
+            self(self, k + 1);
+            feet.pop_back();
+        }
+    };
+    place(place, 0);
+    CHECK(cases == 30 * (1 + 12 + 144 + 1728 + 20736));
+    CHECK(insides > cases / 100); // both answers occur (9 840 of them inside)
+    // Up to sixteen feet, scattered on a 10x10 grid.
+    std::mt19937_64 rng(7);
+    for (int round = 0; round < 20000; ++round) {
+        feet.clear();
+        for (std::size_t k = rng() % 17; k > 0; --k) feet.push_back({double(rng() % 10), double(rng() % 10)});
+        const P point{double(rng() % 12) - 1, double(rng() % 12) - 1};
+        if (strictly_inside_support(feet, point) != inside_by_hull(feet, point)) {
+            CAPTURE(feet, point);
+            CHECK(strictly_inside_support(feet, point) == inside_by_hull(feet, point));
+        }
+    }
+}
 
 TEST_CASE("four feet: interior, boundary, vertices, outside", "[geometry][support_polygon]") {
     const std::vector<P> square{{1, 1}, {3, 1}, {1, 3}, {3, 3}}; // not in hull order

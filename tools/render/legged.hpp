@@ -9,7 +9,7 @@
 
 #include <array>
 
-#include <hybrid/geometry/support_polygon.hpp>
+#include <hybrid/geometry/support_hull.hpp>
 
 #include "legged/domain.hpp"
 
@@ -21,7 +21,7 @@ namespace hybrid::render {
 namespace detail {
 inline point at(legged::cell c) { return {double(c.x), double(c.y)}; }
 
-/// The support polygon of the feet, as the library computes it (geometry/support_polygon.hpp).
+/// The support polygon of the feet, as the library computes it (geometry/support_hull.hpp).
 inline std::vector<point> hull_of(const std::vector<legged::cell>& feet) {
     std::vector<std::array<double, 2>> pts;
     for (auto c : feet) pts.push_back({double(c.x), double(c.y)});
