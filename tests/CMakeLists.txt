@@ -2,7 +2,7 @@
 # (a planner unit: 9 s of CPU, against 13.5 s at -O2 and 19.8 s at -O3). The searches
 # they run most come optimised from the planner libraries (examples/CMakeLists.txt and
 # hybrid_toy_planners below); the few tests that run searches of their own at length
-# are in hybrid_optimised_tests.
+# are in hybrid_optimised_tests, which share one executable built at -O2 as one unit.
 string(REPLACE "-O3" "-O1" CMAKE_CXX_FLAGS_RELEASE "${CMAKE_CXX_FLAGS_RELEASE}")
 set(hybrid_optimised_tests search_states reliability_planning_differential_legged
     reliability_planning_differential_manipulation strategy_empty_steps)
@@ -45,12 +45,19 @@ function(hybrid_test_executable target)
   target_include_directories(${target} PRIVATE ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tests)
 endfunction()
 
+# The tests of hybrid_optimised_tests, whichever folder they are in: one unit, since they
+# include the same domains and engines (four units took 100 CPU-s). Its sources come
+# from hybrid_add_tests.
+hybrid_test_executable(optimised_tests)
+target_compile_options(optimised_tests PRIVATE $<$<CONFIG:Release>:-O2>)
+set_target_properties(optimised_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+
 # hybrid_add_tests(GROUP source...) — the tests of one folder. Each source is one ctest
 # entry, GROUP_<source name>, that runs the test cases of that file (Catch2's file-name
 # tags, -#; hidden cases left out; a file with no test case fails, -w NoTests). The sources share one executable, GROUP_tests, built
 # as unity units: a folder's tests include the same headers and instantiate the same
 # templates, which one unit parses and compiles once (tests/strategy/: 60 s of CPU in
-# four units, 36 s in one). A test in hybrid_optimised_tests gets an executable of its own.
+# four units, 36 s in one). A test in hybrid_optimised_tests runs from optimised_tests.
 # hybrid_test_target(VAR TEST) sets VAR to the executable of TEST, for the definitions and
 # dependencies a test needs.
 function(hybrid_add_tests group)
@@ -59,9 +66,8 @@ function(hybrid_add_tests group)
     get_filename_component(file ${source} NAME_WE)
     set(test ${group}_${file})
     if(test IN_LIST hybrid_optimised_tests)
-      hybrid_test_executable(${test} ${source})
-      target_compile_options(${test} PRIVATE $<$<CONFIG:Release>:-O2>)
-      set(target ${test})
+      target_sources(optimised_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+      set(target optimised_tests)
     else()
       list(APPEND grouped ${source})
       set(target ${group}_tests)
