@@ -1,16 +1,19 @@
-# hybrid_extract_snippets(PAGE OUT FOUND) — the C++ snippets of a markdown page
-# as one translation unit.
+# hybrid_extract_snippets(PAGE NAME INCLUDES CODE FOUND) — the C++ snippets of a
+# markdown page as one program, to be compiled in one unit with other pages'.
 #
-# Every ```cpp block of PAGE, in order, goes into OUT, each preceded by a #line
-# directive so that a compile error names the page and the line of the block.
-# A block whose first line is `// fragment` is left out (it shows a piece that
-# does not compile alone). Without a `main` of its own the unit gets an empty
-# one, so that it links. FOUND is set to TRUE when the page has a compiled block.
-# OUT is rewritten only when it changes, so an unchanged page costs no rebuild.
-function(hybrid_extract_snippets page out found)
+# Every ```cpp block of PAGE, in order, goes into CODE inside `namespace NAME`, each
+# block preceded by a #line directive so that a compile error names the page and the
+# line of the block. Its #include lines go into INCLUDES instead (each left as an
+# empty line in CODE, so the line numbers hold), since they belong outside the
+# namespace. A block whose first line is `// fragment` is left out (it shows a piece
+# that does not compile alone). Without a `main` of its own the page gets an empty
+# one; NAME::main is the page's program. FOUND is set to TRUE when the page has a
+# compiled block.
+function(hybrid_extract_snippets page name includes code found)
   file(READ ${page} text)
   file(RELATIVE_PATH shown ${PROJECT_SOURCE_DIR} ${page})
-  set(unit "// Generated from ${shown} by tests/docs/extract_snippets.cmake; edit the page, not this file.\n")
+  set(unit "// ${shown}\nnamespace ${name} {\n")
+  set(page_includes "")
   set(in_block OFF)
   set(first_line OFF)
   set(skip OFF)
@@ -51,7 +54,11 @@ function(hybrid_extract_snippets page out found)
         string(APPEND unit "#line ${next} \"${shown}\"\n")
       endif()
     endif()
-    if(NOT skip)
+    if(skip)
+    elseif(line MATCHES "^#include")
+      string(APPEND page_includes "${line}\n")
+      string(APPEND unit "\n")
+    else()
       string(APPEND unit "${line}\n")
     endif()
   endwhile()
@@ -59,14 +66,10 @@ function(hybrid_extract_snippets page out found)
     message(FATAL_ERROR "${shown}: a ```cpp block is not closed")
   endif()
   if(NOT unit MATCHES "int main\\(")
-    string(APPEND unit "int main() {}\n")
+    string(APPEND unit "int main() { return 0; }\n")
   endif()
-  set(old "")
-  if(EXISTS ${out})
-    file(READ ${out} old)
-  endif()
-  if(any AND NOT old STREQUAL unit)
-    file(WRITE ${out} "${unit}")
-  endif()
+  string(APPEND unit "} // namespace ${name}\n")
+  set(${includes} "${page_includes}" PARENT_SCOPE)
+  set(${code} "${unit}" PARENT_SCOPE)
   set(${found} ${any} PARENT_SCOPE)
 endfunction()
