@@ -7,7 +7,8 @@
 #include "manipulation/domain.hpp"
 #include "manipulation/planners.hpp"
 #include "manipulation/load.hpp"
-#include "render/render.hpp"
+#include "render/manipulation.hpp"
+#include "render/write.hpp"
 
 #include "cell_pair_table.hpp"
 #include "request.hpp"
@@ -17,7 +18,9 @@ int hybrid_plan::run_manipulation(const nlohmann::json& file, const request& r) 
     const manipulation::instance in = manipulation::parse_instance(file, r.instance_path);
     hybrid::cli::plan_hooks<manipulation::domain> hooks;
     hooks.render = [](const std::string& path, const manipulation::instance& i, const hybrid::model::ground_problem& g,
-                      const hybrid::plan& p) { hybrid::render::write_rendering(path, i, g, p); };
+                      const hybrid::plan& p) {
+        hybrid::render::write_scene(path, hybrid::render::manipulation_scene(i, g, p));
+    };
     hooks.dump_check = [](const std::string& name, const manipulation::instance& i, std::ostream& out) {
         if (name == "rob")
             print_cell_pair_table<cell>(out, i.width, i.height,
