@@ -10,7 +10,7 @@
 #include <iostream>
 #include <string>
 
-#include <hybrid_tools/cli/plan_request.hpp>
+#include <hybrid_tools/cli/plan_command_line.hpp>
 #include <hybrid_tools/cli/plan_run.hpp>
 
 #include "common/strict_json.hpp"

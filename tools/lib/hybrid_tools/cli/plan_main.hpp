@@ -12,7 +12,7 @@
 // --render and --dump-check when the hooks supply them.
 #include <string>
 
-#include "plan_request.hpp"
+#include "plan_command_line.hpp"
 #include "plan_run.hpp"
 #include <hybrid/detail/gcc_false_positives.hpp>
 
