@@ -2,16 +2,20 @@
 # CNF corpus, and seeds/) and
 # every past finding (regressions/<target>/) runs through its target in the normal
 # build. The fuzzing itself is run.sh (clang, libFuzzer); .ci/run runs it briefly.
-add_executable(fuzz_replay_dimacs replay.cpp dimacs.cpp)
-add_executable(fuzz_replay_legged_instance replay.cpp legged_instance.cpp)
-add_executable(fuzz_replay_manipulation_instance replay.cpp manipulation_instance.cpp)
+# The replay driver compiles once, without the engines' declarations that the instance
+# targets take (hybrid_compiled_engines below), which took it from 1.5 to 6 CPU-s.
+add_library(fuzz_replay_main OBJECT replay.cpp)
+target_link_libraries(fuzz_replay_main PRIVATE hybrid_dev)
+add_executable(fuzz_replay_dimacs dimacs.cpp)
+add_executable(fuzz_replay_legged_instance legged_instance.cpp)
+add_executable(fuzz_replay_manipulation_instance manipulation_instance.cpp)
 
 set(seeds_dimacs ${HYBRID_REFERENCE_DIR}/cnf ${CMAKE_CURRENT_SOURCE_DIR}/seeds/dimacs)
 set(seeds_instance ${HYBRID_EXAMPLES_DIR}/legged/instances ${HYBRID_EXAMPLES_DIR}/manipulation/instances
   ${HYBRID_REFERENCE_DIR}/tiny ${CMAKE_CURRENT_SOURCE_DIR}/seeds/instances)
 foreach(target dimacs legged_instance manipulation_instance)
   set(exe fuzz_replay_${target})
-  target_link_libraries(${exe} PRIVATE hybrid_dev nlohmann_json::nlohmann_json)
+  target_link_libraries(${exe} PRIVATE fuzz_replay_main hybrid_dev nlohmann_json::nlohmann_json)
   target_include_directories(${exe} PRIVATE ${PROJECT_SOURCE_DIR}/examples)
   set(inputs ${seeds_instance})
   if(target STREQUAL dimacs)
