@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "../strategy/engine.hpp"
+#include "../strategy/table.hpp"
 #include "../strategy/spec.hpp"
 
 namespace hybrid::bench {
