@@ -7,6 +7,7 @@
 # the two run one after the other for each configuration. The figure is the process's
 # CPU seconds per run, its geometric mean over the seeds that finished in both trees;
 # the ratio is baseline/this (> 1: this tree is faster). Prints a Markdown table.
+# "timeouts" counts the seeds at which either tree reached TIMEOUT (left out of the means).
 #   bench/policies/seeds.sh BASE_COMMIT [SEEDS] [TIMEOUT] [INSTANCE...]
 # Without INSTANCE: every public instance (ll-0*, rm-0*). LEGGED_CONFIGS and
 # MANIPULATION_CONFIGS choose the configurations (seeds.cpp lists them); by default
