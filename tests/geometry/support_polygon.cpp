@@ -49,17 +49,21 @@ TEST_CASE("the half-plane test answers as Boost.Geometry's hull and within", "[g
         for (int y = 0; y < 3; ++y) cells.push_back({double(x), double(y)});
     std::size_t cases = 0, insides = 0;
     std::vector<P> feet;
+    // One comparison, reported with its input only when the two disagree (there are
+    // 678 330 of them); returns Boost.Geometry's answer.
+    const auto agrees = [&](const P& point) {
+        const bool expected = inside_by_hull(feet, point), got = strictly_inside_support(feet, point);
+        if (got != expected) {
+            CAPTURE(feet, point);
+            CHECK(got == expected);
+        }
+        return expected;
+    };
     const auto against_every_point = [&] {
         for (int x = -1; x < 5; ++x)
             for (int y = -1; y < 4; ++y) {
-                const P point{double(x), double(y)};
-                const bool expected = inside_by_hull(feet, point);
-                if (strictly_inside_support(feet, point) != expected) {
-                    CAPTURE(feet, point);
-                    CHECK(strictly_inside_support(feet, point) == expected);
-                }
                 ++cases;
-                insides += expected;
+                insides += agrees({double(x), double(y)});
             }
     };
     const auto place = [&](auto&& self, std::size_t k) -> void {
@@ -79,11 +83,7 @@ TEST_CASE("the half-plane test answers as Boost.Geometry's hull and within", "[g
     for (int round = 0; round < 20000; ++round) {
         feet.clear();
         for (std::size_t k = rng() % 17; k > 0; --k) feet.push_back({double(rng() % 10), double(rng() % 10)});
-        const P point{double(rng() % 12) - 1, double(rng() % 12) - 1};
-        if (strictly_inside_support(feet, point) != inside_by_hull(feet, point)) {
-            CAPTURE(feet, point);
-            CHECK(strictly_inside_support(feet, point) == inside_by_hull(feet, point));
-        }
+        agrees({double(rng() % 12) - 1, double(rng() % 12) - 1});
     }
 }
 
