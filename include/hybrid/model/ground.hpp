@@ -2,6 +2,7 @@
 // The lowered, plain-data form of a domain + instance: what the encoder, the
 // simulator and the strategies work on. No types of the domain survive here;
 // atoms and actions are integer ranges (STYLE: plain data inside, types outside).
+#include <cassert>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -66,10 +67,34 @@ struct ground_check {
     template <class Values> bool relevant(std::size_t i, const Values& values) const {
         return inputs[i].relevant_if < 0 || values[inputs[i].relevant_if] == 1;
     }
+    /// The index of canonicalize(values) in the input space (first input slowest), with
+    /// values left as they are: Pre's walk over a whole space calls it once per input.
+    template <class Values> std::uint64_t canonical_key(const Values& values) const {
+        std::uint64_t k = 0;
+        for (std::size_t i = 0; i < inputs.size(); ++i) {
+            const std::int32_t when = inputs[i].relevant_if;
+            const bool counts = when < 0 || holds_canonically(static_cast<std::size_t>(when), values);
+            k = k * static_cast<std::uint64_t>(inputs[i].domain()) + static_cast<std::uint64_t>(counts ? values[i] : 0);
+        }
+        return k;
+    }
     /// Sets the irrelevant inputs to 0, so that equal situations share one cache entry.
     template <class Values> void canonicalize(Values& values) const {
         for (std::size_t i = 0; i < inputs.size(); ++i)
             if (!relevant(i, values)) values[i] = 0;
+    }
+
+private:
+    /// Whether boolean input j is 1 after canonicalize: its condition (an earlier input,
+    /// as read_when requires) is 1 after canonicalize too.
+    template <class Values> bool holds_canonically(std::size_t j, const Values& values) const {
+        for (;;) {
+            if (values[j] != 1) return false;
+            const std::int32_t when = inputs[j].relevant_if;
+            if (when < 0) return true;
+            assert(static_cast<std::size_t>(when) < j);
+            j = static_cast<std::size_t>(when);
+        }
     }
 };
 

@@ -4,6 +4,7 @@
 // them, and turns an exception into a check_error naming the check and input.
 // A caller that evaluates many inputs in a row (Pre's tables) times them as one.
 // It also keeps the explanations of failures (model/check_explanation.hpp).
+#include <cassert>
 #include <chrono>
 #include <cstdint>
 #include <span>
@@ -64,10 +65,24 @@ public:
 
     /// The check's answer on `values`, computed once per distinct input
     /// (inputs that do not matter are set to 0 first).
-    bool feasible(std::int32_t c, std::span<const int> raw) { return lookup(c, raw, true); }
-    /// As feasible, but a computation is not timed: the caller times its whole batch and
-    /// records it with add_time.
-    bool feasible_untimed(std::int32_t c, std::span<const int> raw) { return lookup(c, raw, false); }
+    bool feasible(std::int32_t c, std::span<const int> raw) { return lookup(c, raw); }
+    /// As feasible, for a caller that walks the input space in key order and times its
+    /// whole batch (Pre; it records the time with add_time): `values` must be canonical
+    /// (ground_check::canonicalize leaves them as they are) and k their key. A
+    /// computation is not timed.
+    bool feasible_canonical_untimed(std::int32_t c, std::uint64_t k, std::span<const int> values) {
+        assert(k == key(c, values));
+        auto& table = tables_[slot_[c]];
+        if (const int known = table.find(k); known >= 0) {
+            ++stats_->checks[g_->checks[c].kind].cache_hits;
+            return known == 1;
+        }
+        const bool r = compute(c, values);
+        ++stats_->checks[g_->checks[c].kind].count;
+        ++stats_->ll_count;
+        table.insert(k, r);
+        return r;
+    }
     /// Ground check c's results are about to be recorded for (nearly) its whole input space.
     void expect_whole_space(std::int32_t c) { tables_[slot_[c]].make_dense(); }
     void add_time(std::int32_t c, double seconds) {
@@ -147,7 +162,7 @@ private:
         return key(c, canonical_);
     }
 
-    bool lookup(std::int32_t c, std::span<const int> raw, bool timed) {
+    bool lookup(std::int32_t c, std::span<const int> raw) {
         const std::uint64_t k = canonical_key(c, raw);
         std::span<const int> values(canonical_);
         auto& table = tables_[slot_[c]];
@@ -162,14 +177,9 @@ private:
 #endif
             return known == 1;
         }
-        bool r;
-        if (timed) {
-            const auto t0 = std::chrono::steady_clock::now();
-            r = compute(c, values);
-            add_time(c, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
-        } else {
-            r = compute(c, values);
-        }
+        const auto t0 = std::chrono::steady_clock::now();
+        const bool r = compute(c, values);
+        add_time(c, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
         ++st.count;
         ++stats_->ll_count;
         table.insert(k, r);

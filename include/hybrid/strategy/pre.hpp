@@ -6,6 +6,7 @@
 // the support values that pass — or, when fewer fail than pass, one short
 // clause per failing value.
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <cstdint>
 #include <map>
@@ -55,6 +56,9 @@ std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const
     });
     if (batched) return table;
     table.resize(space);
+    // An input whose irrelevant parts are not all 0 gives what its canonical form gives,
+    // and that form has a smaller key (digits set to 0), so its result is in the table
+    // already: only the canonical inputs go to the check cache.
     std::vector<int> values(gc.inputs.size(), 0);
     // Timed as one batch, and the limits looked at after a stride of inputs that doubles
     // while a stride takes under a millisecond: reading the clock per input took a
@@ -72,7 +76,12 @@ std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const
             last = now;
             next = k + stride;
         }
-        table[k] = cache.feasible_untimed(c, values);
+        if (const std::uint64_t same = gc.canonical_key(values); same == k) {
+            table[k] = cache.feasible_canonical_untimed(c, k, values);
+        } else {
+            assert(same < k);
+            table[k] = table[same];
+        }
         for (std::size_t i = values.size(); i-- > 0;) { // next tuple, last input fastest
             if (++values[i] < gc.inputs[i].domain()) break;
             values[i] = 0;
