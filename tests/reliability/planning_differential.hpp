@@ -8,6 +8,7 @@
 #include <catch2/catch.hpp>
 
 #include <functional>
+#include <map>
 #include <random>
 #include <set>
 #include <string>
@@ -56,6 +57,7 @@ void every_spec_agrees_with_enumeration(std::uint64_t seed, int wanted, Generate
         ++valid;
         const auto g = hybrid::model::lower<D>(in);
         INFO("instance " << j.dump());
+        std::map<std::vector<bool>, std::uint64_t> expected_by_checked;
         for (const auto& spec : test_support::all_specs<D>()) {
             std::vector<hybrid::strategy_choice> choices;
             try {
@@ -66,7 +68,13 @@ void every_spec_agrees_with_enumeration(std::uint64_t seed, int wanted, Generate
             }
             std::vector<bool> checked;
             for (const auto& c : choices) checked.push_back(c.kind != hybrid::strategy_kind::none);
-            const std::uint64_t expected = hybrid::model::count_plans(g, in.horizon, passes<D>(in, g, checked));
+            // The enumeration depends only on which checks are checked: once per set of them.
+            auto known = expected_by_checked.find(checked);
+            if (known == expected_by_checked.end())
+                known = expected_by_checked
+                            .emplace(checked, hybrid::model::count_plans(g, in.horizon, passes<D>(in, g, checked)))
+                            .first;
+            const std::uint64_t expected = known->second;
             std::set<std::string> plans;
             bool refused = false;
             [&] {
