@@ -19,6 +19,16 @@
 #include "manipulation/load.hpp"
 
 namespace {
+// With SAME_SEARCH, the features that change the search path (they came after the
+// table-driven engine) are turned off where this tree has them, so that both trees search
+// the same way and the ratio measures the planner alone.
+template <class Options> void same_search([[maybe_unused]] Options& opt) {
+#ifdef SAME_SEARCH
+    if constexpr (requires { opt.reachability_units; }) opt.reachability_units = false;
+    if constexpr (requires { opt.check_explanations; }) opt.check_explanations = false;
+#endif
+}
+
 template <class Planner, class Instance> int run(const Instance& in, bool all, int seeds, double timeout) {
     const Planner planner(in);
     for (int seed = 1; seed <= seeds; ++seed) {
@@ -26,6 +36,7 @@ template <class Planner, class Instance> int run(const Instance& in, bool all, i
         opt.mode = all ? hybrid::mode::all : hybrid::mode::first;
         opt.timeout = timeout;
         opt.sat.seed = static_cast<std::uint64_t>(seed);
+        same_search(opt);
         const std::clock_t t0 = std::clock();
         const hybrid::solve_result r = planner.solve(opt);
         const double cpu = double(std::clock() - t0) / CLOCKS_PER_SEC;

@@ -8,6 +8,9 @@
 # CPU seconds per run, its geometric mean over the seeds that finished in both trees;
 # the ratio is baseline/this (> 1: this tree is faster). Prints a Markdown table.
 # "timeouts" counts the seeds at which either tree reached TIMEOUT (left out of the means).
+# SAME_SEARCH=1 turns off, in this tree, the options that came after the baseline and change
+# the search path (reachability units, check explanations; seeds.cpp): both trees then take
+# the same path, with the same conflicts, and the ratio measures the planner alone.
 #   bench/policies/seeds.sh BASE_COMMIT [SEEDS] [TIMEOUT] [INSTANCE...]
 # Without INSTANCE: every public instance (ll-0*, rm-0*). LEGGED_CONFIGS and
 # MANIPULATION_CONFIGS choose the configurations (seeds.cpp lists them); by default
@@ -23,7 +26,7 @@ trap 'git -C "$root" worktree remove --force "$work/base" >/dev/null 2>&1 || tru
 
 git -C "$root" worktree add --detach "$work/base" "$base" >/dev/null 2>&1
 compile() { # compile TREE OUT
-  g++ -std=c++20 -O3 -DNDEBUG -I"$1/include" -I"$1/examples" -isystem /usr/include/eigen3 \
+  g++ -std=c++20 -O3 -DNDEBUG ${SAME_SEARCH:+-DSAME_SEARCH} -I"$1/include" -I"$1/examples" -isystem /usr/include/eigen3 \
     "$root/bench/policies/seeds.cpp" -o "$2"
 }
 compile "$work/base" "$work/seeds-base" &
