@@ -1,10 +1,11 @@
 // The manipulation benchmark instances: for every instance and the
 // configurations of the paper (FILT, REPL, PRE, INT) the
 // feasible plans equal the reference counts (tests/data/reference/expected.json) and each validates; the
-// incremental horizon finds the instance's smallest makespan; the slack
-// instances give their exact counts with INT. Runs measured over ~20 s are
-// tagged [.slow]: hidden from the default run, run by their own ctest entry
-// labelled slow.
+// incremental horizon finds the instance's smallest makespan. Runs measured over
+// ~20 s are tagged [.slow]: hidden from the default run, run by their own ctest
+// entry labelled slow. The slack instances are tests/search/states.cpp's: there
+// the SAT search's plans with INT equal the state-space search's with INT and Pre,
+// whose counts equal the references.
 #include <catch2/catch.hpp>
 
 #include "manipulation/domain.hpp"
@@ -62,11 +63,6 @@ TEST_CASE("manipulation: the incremental horizon is the smallest makespan") {
         CHECK(r.plans.size() == 1);
         CHECK(r.invalid.empty());
     }
-}
-
-TEST_CASE("manipulation: the slack instances with INT") {
-    for (const auto& f : test_support::instance_files(instance_file("manipulation/slack"), "manipulation"))
-        check_all(f, "all=int");
 }
 
 } // namespace manipulation_plans_test

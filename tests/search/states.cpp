@@ -1,9 +1,11 @@
 // search/states: the state-space search gives the SAT search's plans (the same
 // canonical strings) under every strategy, the reference counts of the
 // instance sets, BFS's counts on random toy instances, and the reachability
-// bounds hold on every state of every plan.
+// bounds hold on every state of every plan. The slack instances' SAT plans are
+// checked here only (against the state-space search's and so the references).
 #include <catch2/catch.hpp>
 
+#include <map>
 #include <random>
 #include <set>
 
@@ -72,12 +74,38 @@ outcome solve_sat(const typename D::instance& in, const model::ground_problem& g
     return outcome_of<D>(in, g, spec, make_planner<D>(in, parse_strategy_spec(spec, check_names<D>()))->solve(o));
 }
 
+/// The SAT search's outcomes on one instance at one makespan, once per mode and set of
+/// checked checks: the specs that check the same checks have the same plans, whatever
+/// their strategies (the SAT tests compare the strategies with each other), so the
+/// first such spec stands for all.
+template <class D> class sat_reference {
+public:
+    sat_reference(const typename D::instance& in, int n) : in_(&in), g_(model::lower<D>(in)), n_(n) {}
+    const outcome& get(const std::string& spec, mode m, std::uint64_t cap) {
+        std::vector<bool> checked;
+        for (const auto& c : parse_strategy_spec(spec, check_names<D>()))
+            checked.push_back(c.kind != strategy_kind::none);
+        auto key = std::make_pair(checked, m);
+        auto it = known_.find(key);
+        if (it == known_.end())
+            it = known_.emplace(key, solve_sat<D>(*in_, g_, spec, {.mode = m, .max_plans = cap}, n_)).first;
+        return it->second;
+    }
+
+private:
+    const typename D::instance* in_;
+    model::ground_problem g_;
+    int n_;
+    std::map<std::pair<std::vector<bool>, mode>, outcome> known_;
+};
+
 /// Both searches on one instance: the same plans (all of them when neither is capped).
 template <class D>
-void agree(const typename D::instance& in, const std::string& spec, mode m, int n, std::uint64_t cap = 10000) {
+void agree(const typename D::instance& in, sat_reference<D>& sat_runs, const std::string& spec, mode m, int n,
+           std::uint64_t cap = 10000) {
     const auto g = model::lower<D>(in);
     solve_options opt{.mode = m, .max_plans = cap};
-    auto sat = solve_sat<D>(in, g, spec, opt, n);
+    const auto& sat = sat_runs.get(spec, m, cap);
     auto st = solve<D, search::states::state_engine<D>>(in, g, spec, opt, n);
     CAPTURE(spec, n, m == mode::all ? "all" : "first");
     CHECK(st.invalid.empty());
@@ -116,11 +144,13 @@ void reference_counts(Load load, const std::string& folder, const std::string& d
                 solve<D, search::states::state_engine<D>>(in, g, "all=none", {.mode = mode::all, .max_plans = 1}, n);
             CHECK(c.stats.path_count == std::to_string(ref.at("candidates").get<std::uint64_t>()));
         }
-        if (with_sat)
+        if (with_sat) {
+            sat_reference<D> sat_runs(in, n);
             for (const auto& spec : specs) {
-                agree<D>(in, spec, mode::all, n);
-                agree<D>(in, spec, mode::first, n);
+                agree<D>(in, sat_runs, spec, mode::all, n);
+                agree<D>(in, sat_runs, spec, mode::first, n);
             }
+        }
     }
 }
 
