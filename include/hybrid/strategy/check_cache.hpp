@@ -65,23 +65,17 @@ public:
 
     /// The check's answer on `values`, computed once per distinct input
     /// (inputs that do not matter are set to 0 first).
-    bool feasible(std::int32_t c, std::span<const int> raw) { return lookup(c, raw); }
+    bool feasible(std::int32_t c, std::span<const int> raw) {
+        const std::uint64_t k = canonical_key(c, raw);
+        return result(c, k, canonical_, true);
+    }
     /// As feasible, for a caller that walks the input space in key order and times its
     /// whole batch (Pre; it records the time with add_time): `values` must be canonical
     /// (ground_check::canonicalize leaves them as they are) and k their key. A
     /// computation is not timed.
     bool feasible_canonical_untimed(std::int32_t c, std::uint64_t k, std::span<const int> values) {
         assert(k == key(c, values));
-        auto& table = tables_[slot_[c]];
-        if (const int known = table.find(k); known >= 0) {
-            ++stats_->checks[g_->checks[c].kind].cache_hits;
-            return known == 1;
-        }
-        const bool r = compute(c, values);
-        ++stats_->checks[g_->checks[c].kind].count;
-        ++stats_->ll_count;
-        table.insert(k, r);
-        return r;
+        return result(c, k, values, false);
     }
     /// Ground check c's results are about to be recorded for (nearly) its whole input space.
     void expect_whole_space(std::int32_t c) { tables_[slot_[c]].make_dense(); }
@@ -162,9 +156,9 @@ private:
         return key(c, canonical_);
     }
 
-    bool lookup(std::int32_t c, std::span<const int> raw) {
-        const std::uint64_t k = canonical_key(c, raw);
-        std::span<const int> values(canonical_);
+    /// The result for canonical `values` with key k: recorded, or computed (timed when
+    /// `timed`), counted and recorded.
+    bool result(std::int32_t c, std::uint64_t k, std::span<const int> values, bool timed) {
         auto& table = tables_[slot_[c]];
         auto& st = stats_->checks[g_->checks[c].kind];
         if (const int known = table.find(k); known >= 0) {
@@ -177,9 +171,14 @@ private:
 #endif
             return known == 1;
         }
-        const auto t0 = std::chrono::steady_clock::now();
-        const bool r = compute(c, values);
-        add_time(c, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        bool r;
+        if (timed) {
+            const auto t0 = std::chrono::steady_clock::now();
+            r = compute(c, values);
+            add_time(c, std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+        } else {
+            r = compute(c, values);
+        }
         ++st.count;
         ++stats_->ll_count;
         table.insert(k, r);

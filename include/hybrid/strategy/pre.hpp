@@ -56,9 +56,6 @@ std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const
     });
     if (batched) return table;
     table.resize(space);
-    // An input whose irrelevant parts are not all 0 gives what its canonical form gives,
-    // and that form has a smaller key (digits set to 0), so its result is in the table
-    // already: only the canonical inputs go to the check cache.
     std::vector<int> values(gc.inputs.size(), 0);
     // Timed as one batch, and the limits looked at after a stride of inputs that doubles
     // while a stride takes under a millisecond: reading the clock per input took a
@@ -76,6 +73,9 @@ std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const
             last = now;
             next = k + stride;
         }
+        // An input whose irrelevant parts are not all 0 gives what its canonical form
+        // gives, and that form has a smaller key (digits set to 0), so its result is in
+        // the table already: only the canonical inputs go to the check cache.
         if (const std::uint64_t same = gc.canonical_key(values); same == k) {
             table[k] = cache.feasible_canonical_untimed(c, k, values);
         } else {
