@@ -66,8 +66,7 @@ void every_spec_agrees_with_enumeration(std::uint64_t seed, int wanted, Generate
                 REQUIRE_THAT(e.what(), Catch::Contains("must use the same mode"));
                 continue;
             }
-            std::vector<bool> checked;
-            for (const auto& c : choices) checked.push_back(c.kind != hybrid::strategy_kind::none);
+            const std::vector<bool> checked = test_support::checked_checks(choices);
             // The enumeration depends only on which checks are checked: once per set of them.
             auto known = expected_by_checked.find(checked);
             if (known == expected_by_checked.end())

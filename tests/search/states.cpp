@@ -8,6 +8,7 @@
 #include <map>
 #include <random>
 #include <set>
+#include <tuple>
 
 #include <hybrid/model/explore.hpp>
 #include <hybrid/model/lower.hpp>
@@ -80,30 +81,28 @@ outcome solve_sat(const typename D::instance& in, const model::ground_problem& g
 /// first such spec stands for all.
 template <class D> class sat_reference {
 public:
-    sat_reference(const typename D::instance& in, int n) : in_(&in), g_(model::lower<D>(in)), n_(n) {}
+    /// Requires: in and g (its lowering) outlive the reference.
+    sat_reference(const typename D::instance& in, const model::ground_problem& g, int n) : in_(&in), g_(&g), n_(n) {}
     const outcome& get(const std::string& spec, mode m, std::uint64_t cap) {
-        std::vector<bool> checked;
-        for (const auto& c : parse_strategy_spec(spec, check_names<D>()))
-            checked.push_back(c.kind != strategy_kind::none);
-        auto key = std::make_pair(checked, m);
+        auto key = std::make_tuple(test_support::checked_checks(parse_strategy_spec(spec, check_names<D>())), m, cap);
         auto it = known_.find(key);
         if (it == known_.end())
-            it = known_.emplace(key, solve_sat<D>(*in_, g_, spec, {.mode = m, .max_plans = cap}, n_)).first;
+            it = known_.emplace(key, solve_sat<D>(*in_, *g_, spec, {.mode = m, .max_plans = cap}, n_)).first;
         return it->second;
     }
 
 private:
     const typename D::instance* in_;
-    model::ground_problem g_;
+    const model::ground_problem* g_;
     int n_;
-    std::map<std::pair<std::vector<bool>, mode>, outcome> known_;
+    std::map<std::tuple<std::vector<bool>, mode, std::uint64_t>, outcome> known_;
 };
 
-/// Both searches on one instance: the same plans (all of them when neither is capped).
+/// Both searches on one instance (g its lowering): the same plans (all of them when
+/// neither is capped).
 template <class D>
-void agree(const typename D::instance& in, sat_reference<D>& sat_runs, const std::string& spec, mode m, int n,
-           std::uint64_t cap = 10000) {
-    const auto g = model::lower<D>(in);
+void agree(const typename D::instance& in, const model::ground_problem& g, sat_reference<D>& sat_runs,
+           const std::string& spec, mode m, int n, std::uint64_t cap = 10000) {
     solve_options opt{.mode = m, .max_plans = cap};
     const auto& sat = sat_runs.get(spec, m, cap);
     auto st = solve<D, search::states::state_engine<D>>(in, g, spec, opt, n);
@@ -145,10 +144,10 @@ void reference_counts(Load load, const std::string& folder, const std::string& d
             CHECK(c.stats.path_count == std::to_string(ref.at("candidates").get<std::uint64_t>()));
         }
         if (with_sat) {
-            sat_reference<D> sat_runs(in, n);
+            sat_reference<D> sat_runs(in, g, n);
             for (const auto& spec : specs) {
-                agree<D>(in, sat_runs, spec, mode::all, n);
-                agree<D>(in, sat_runs, spec, mode::first, n);
+                agree<D>(in, g, sat_runs, spec, mode::all, n);
+                agree<D>(in, g, sat_runs, spec, mode::first, n);
             }
         }
     }

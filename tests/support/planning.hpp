@@ -47,6 +47,14 @@ inline nlohmann::json expected(const std::string& path) {
     throw std::runtime_error("no reference entry for " + path);
 }
 
+/// Which checks a spec's choices check, one flag per check in the domain's order: the
+/// specs with the same flags have the same plans, whatever their strategies.
+inline std::vector<bool> checked_checks(const std::vector<hybrid::strategy_choice>& choices) {
+    std::vector<bool> checked;
+    for (const auto& c : choices) checked.push_back(c.kind != hybrid::strategy_kind::none);
+    return checked;
+}
+
 /// What one run gives, with the plans as canonical strings.
 struct run_result {
     std::vector<std::string> plans; ///< in the order found
