@@ -5,6 +5,8 @@
 //   search_mb (the state tables and edges) peak_mb (the process so far: both searches)
 // Plans are compared as canonical strings; a disagreement is printed as
 // MISMATCH and makes the exit status 1. Built and run by run.sh.
+// STATES_ONLY=1 skips the SAT search; NO_DOMAIN_BOUND=1 turns off the domain's
+// goal bound (solve_options::domain_bound) in the state-space search.
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -48,9 +50,11 @@ bool compare(const std::string& name, const typename D::instance& in, const std:
              double timeout) {
     const auto choices = hybrid::parse_strategy_spec(spec, hybrid::check_names<D>());
     hybrid::solve_options opt{.mode = m, .max_plans = 10000, .timeout = timeout};
+    opt.domain_bound = !std::getenv("NO_DOMAIN_BOUND");
     const auto g = hybrid::model::lower<D>(in);
     outcome sat, st;
-    if (!std::getenv("STATES_ONLY"))
+    const bool states_only = std::getenv("STATES_ONLY") != nullptr; // no SAT run to compare with
+    if (!states_only)
         hybrid::with_planner<D>(choices, [&]<class P>(P*) {
             P planner(in);
             auto r = planner.solve(opt);
@@ -68,7 +72,8 @@ bool compare(const std::string& name, const typename D::instance& in, const std:
     const bool complete = !sat.stats.timed_out && !st.stats.timed_out && !st.stats.memory_out;
     // ALL below the cap: the same plans; at the cap, or FIRST: as many.
     const bool capped = sat.plans.size() >= opt.max_plans;
-    const bool agree = m == hybrid::mode::all && !capped ? sat.plans == st.plans : sat.plans.size() == st.plans.size();
+    const bool agree = states_only || (m == hybrid::mode::all && !capped ? sat.plans == st.plans
+                                                                         : sat.plans.size() == st.plans.size());
     rusage u{};
     getrusage(RUSAGE_SELF, &u);
     std::printf(

@@ -2,6 +2,9 @@
 // Robotic Manipulation (docs/domains/manipulation.md) in the library's domain
 // language: two arms carry rods together over a table, under two checks: the
 // arms do not collide (inverse kinematics) and a rod misses the obstacles.
+#include <algorithm>
+#include <cstdlib>
+#include <limits>
 #include <span>
 #include <string>
 #include <string_view>
@@ -140,11 +143,59 @@ struct payload_check {
     }
 };
 
+/// A lower bound on the steps to the goal, for the state-space search: what the
+/// generic bound (each rod's own distance, the largest) cannot see. A rod moves
+/// only while both robots hold it, and a robot holds one rod at a time, so
+///   - each step moves at most one rod by one cell: the rods' Manhattan distances add up;
+///   - before the first rod o* of those off their goal moves, each robot r not yet holding it
+///     moves its end effector onto one of o*'s cells, grasps (one step) and first
+///     releases what it holds (one step);
+///   - each further rod off its goal needs, after o* moved, one robot to release and
+///     grasp again: two steps in which no rod moves.
+/// Steps: sum of distances + 2 (rods off goal - 1) + min over o* of max over r of r's
+/// preparation. Blocked cells and the other arm are ignored, so it never overestimates.
+struct rods_to_goal {
+    // values: ee(0), ee(1), rod_at(o) for each rod, then holding(r, o) robot by robot
+    static void reads(auto& r) {
+        const int rods = rod_id::count(r.instance());
+        r.template read<ee_at>(0);
+        r.template read<ee_at>(1);
+        for (int o = 0; o < rods; ++o) r.template read<rod_at>(o);
+        for (int rb = 0; rb < 2; ++rb)
+            for (int o = 0; o < rods; ++o) r.template read<holding>(rb, o);
+    }
+    static int steps(const instance& in, std::span<const int> v) {
+        const int rods = rod_id::count(in);
+        auto held = [&](int r, int o) { return v[2 + rods + r * rods + o] != 0; };
+        auto manhattan = [](cell a, cell b) { return std::abs(a.x - b.x) + std::abs(a.y - b.y); };
+        int sum = 0, off_goal = 0, first = std::numeric_limits<int>::max();
+        for (int o = 0; o < rods; ++o) {
+            const cell at = in.cell_at(v[2 + o]), goal = in.rods[o].goal[0];
+            if (at == goal) continue;
+            sum += manhattan(at, goal);
+            ++off_goal;
+            const cell off = offset_of(in.rods[o]), other{at.x + off.x, at.y + off.y};
+            int prepare = 0;
+            for (int r = 0; r < 2; ++r) {
+                if (held(r, o)) continue;
+                const cell ee = in.cell_at(v[r]);
+                bool holds_other = false;
+                for (int k = 0; k < rods; ++k) holds_other = holds_other || held(r, k);
+                prepare =
+                    std::max(prepare, std::min(manhattan(ee, at), manhattan(ee, other)) + 1 + (holds_other ? 1 : 0));
+            }
+            first = std::min(first, prepare);
+        }
+        return off_goal == 0 ? 0 : sum + 2 * (off_goal - 1) + first;
+    }
+};
+
 struct domain {
     using instance = manipulation::instance;
     using fluents = hybrid::list<ee_at, holding, rod_at>;
     using actions = hybrid::list<move, grasp, release>;
     using checks = hybrid::list<robots_check, payload_check>;
+    using goal_bound = rods_to_goal;
 
     static void initial(auto& s) {
         const auto& in = s.instance();

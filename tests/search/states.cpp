@@ -251,6 +251,41 @@ TEST_CASE("search/states: every state of every plan is within the reachability b
     }
 }
 
+TEST_CASE("search/states: the manipulation goal bound never exceeds the steps left and keeps every plan") {
+    using D = manipulation::domain;
+    std::vector<std::string> files = test_support::instance_files(test_support::reference_file("tiny"), "manipulation");
+    for (const auto& name : {"manipulation/rm-01.json", "manipulation/rm-02.json"})
+        files.push_back(test_support::instance_file(name));
+    for (const auto& file : files) {
+        const auto in = manipulation::load_instance(file);
+        const auto g = model::lower<D>(in);
+        const model::state_variables vars(g);
+        search::states::domain_goal_bound<D> bound(in, g, vars);
+        const int n = static_cast<int>(in.horizon);
+        const bool tiny = file.find("tiny") != std::string::npos;
+        const std::string spec = tiny ? "all=none" : "all=int"; // every candidate where they are few
+        solve_options opt{.mode = mode::all, .max_plans = 100000, .domain_bound = false};
+        auto without = solve<D, search::states::state_engine<D>>(in, g, spec, opt, n);
+        opt.domain_bound = true;
+        auto with = solve<D, search::states::state_engine<D>>(in, g, spec, opt, n);
+        CAPTURE(file, spec);
+        CHECK(with.set() == without.set());
+        CHECK(with.stats.states <= without.stats.states);
+        // Admissible on every state of every plan: at most the steps left.
+        auto plans = search::states::state_engine<D>(in, g, table<D>(spec), opt).run(n).plans;
+        CHECK(plans.size() == without.plans.size());
+        for (const auto& p : plans) {
+            std::vector<model::state> history;
+            REQUIRE_FALSE(model::simulator(g).run(p, history));
+            for (int t = 0; t <= n; ++t) {
+                auto v = vars.values(history[t]);
+                CAPTURE(t);
+                CHECK(bound(v.data()) <= n - t);
+            }
+        }
+    }
+}
+
 TEST_CASE("search/states: a layer limit stops the search with partial statistics") {
     const auto in = legged::load_instance(test_support::instance_file("legged/ll-02.json"));
     const auto g = model::lower<legged::domain>(in);

@@ -10,10 +10,19 @@
 //         static void goal(auto& g);                    // S_n
 //         static void step_rules(auto& s);              // optional: which actions share a step
 //         static void invariants(auto& s);              // optional: clauses on every state
+//         using goal_bound = ...;                       // optional: see below
 //     };
+// A goal bound is a type like a check's: static void reads(auto& r) names the
+// fluents it reads, and static int steps(const instance&, std::span<const int>
+// values) returns a lower bound on the steps from any state with these values
+// to a goal state (hybrid::model::unreachable, INT_MAX: none). It must never exceed the
+// true distance (admissible), or plans are lost; the state-space search drops
+// a state of depth t at makespan n when t + steps > n (search/states/bounds.hpp).
 // A step is any set of actions the step rules allow. Unless they ask for one
 // (s.at_least_one(...)), that includes the empty set: a no-op step, which
 // changes nothing and counts toward the makespan.
+#include <concepts>
+#include <span>
 #include <type_traits>
 
 #include "action.hpp"
@@ -80,6 +89,13 @@ template <class D> constexpr bool check_domain() {
         static_assert(detail::all_checks<typename D::checks, typename D::instance>::value,
                       "hybrid: every check needs static constexpr std::string_view name and static bool feasible(const "
                       "instance&, int object, std::span<const int> values)");
+        if constexpr (requires { typename D::goal_bound; })
+            static_assert(
+                requires(const typename D::instance& in, std::span<const int> v) {
+                    { D::goal_bound::steps(in, v) } -> std::convertible_to<int>;
+                },
+                "hybrid: a domain's goal_bound needs static int steps(const instance&, std::span<const int> values) "
+                "and static void reads(auto& r)");
     }
     return true;
 }

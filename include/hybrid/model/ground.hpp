@@ -121,6 +121,9 @@ struct ground_problem {
     // checks
     std::vector<std::string> check_names; ///< per kind
     std::vector<ground_check> checks;
+    // the domain's admissible distance to the goal (optional, model/domain.hpp)
+    bool has_goal_bound = false;
+    std::vector<check_input> goal_bound_inputs; ///< what it reads, as a check would
 
     literal state(std::int32_t atom, bool value = true) const { return {atom, !value}; }
     literal action(std::int32_t a, bool value = true) const { return {num_atoms + a, !value}; }

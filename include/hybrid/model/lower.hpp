@@ -206,6 +206,13 @@ template <class D> ground_problem detail::lower_checked(const typename D::instan
         }
         ++kind;
     });
+    if constexpr (requires { typename D::goal_bound; }) {
+        ground_check reads;
+        reads_context<D> r(lay, reads);
+        D::goal_bound::reads(r);
+        g.has_goal_bound = true;
+        g.goal_bound_inputs = std::move(reads.inputs);
+    }
     return g;
 }
 

@@ -48,6 +48,9 @@ struct solve_options {
     /// hook of model/check.hpp) in Interleaved and Replan: the same plans; false
     /// gives one nogood per failing input.
     bool check_explanations = true;
+    /// Prune the state-space search by the domain's own admissible bound (a domain's
+    /// `goal_bound`, model/domain.hpp) besides the generic one: the same plans.
+    bool domain_bound = true;
     const std::atomic<bool>* interrupt = nullptr; ///< set it to stop the run (partial statistics)
     /// The SAT search's knobs (seed, restarts, phase); its limits are set from the fields above.
     sat::config sat = {};

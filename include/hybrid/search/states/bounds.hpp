@@ -1,13 +1,20 @@
 #pragma once
-// The admissible distance of a state to the goal: the largest of its
-// variables' projection distances (model/reachability.hpp). A state at depth t
-// of a search at makespan n is dropped when t + distance > n.
+// Admissible distances of a state to the goal. A state at depth t of a search
+// at makespan n is dropped when t + distance > n.
+//   goal_distance        generic: the largest of the variables' projection
+//                        distances (model/reachability.hpp)
+//   domain_goal_bound<D> the domain's own bound (D::goal_bound, model/domain.hpp),
+//                        for what a projection cannot see (a rod moves only once
+//                        both arms hold it); empty when D has none
 #include <algorithm>
 #include <cstdint>
+#include <span>
 #include <vector>
 
+#include "../../model/ground.hpp"
 #include "../../model/reachability.hpp"
 #include "../../model/state_variables.hpp"
+#include "input_reader.hpp"
 
 namespace hybrid::search::states {
 
@@ -37,6 +44,34 @@ public:
 private:
     std::vector<std::int32_t> vars_;
     std::vector<std::vector<int>> table_;
+};
+
+template <class D> constexpr bool has_goal_bound = requires { typename D::goal_bound; };
+
+template <class D, bool = has_goal_bound<D>> class domain_goal_bound {
+public:
+    static constexpr bool active = false;
+    domain_goal_bound(const typename D::instance&, const model::ground_problem&, const model::state_variables&) {}
+};
+
+template <class D> class domain_goal_bound<D, true> {
+public:
+    static constexpr bool active = true;
+    /// Requires: g is the lowering of D on in (it holds the bound's inputs).
+    domain_goal_bound(const typename D::instance& in, const model::ground_problem& g,
+                      const model::state_variables& vars)
+        : in_(&in), reader_(g.goal_bound_inputs, vars, "the domain's goal_bound") {}
+
+    /// D's lower bound on the steps from v to a goal state (model::unreachable: none).
+    int operator()(const std::int32_t* v) {
+        reader_.read(v, values_);
+        return D::goal_bound::steps(*in_, std::span<const int>(values_));
+    }
+
+private:
+    const typename D::instance* in_;
+    input_reader reader_;
+    std::vector<int> values_;
 };
 
 } // namespace hybrid::search::states

@@ -13,7 +13,8 @@
 //
 // Every state kept is valid (invariants), passes the generated-state checks
 // (Pre, Interleaved, Replan's nogoods) and can still reach the goal in the
-// remaining steps by the projection bound (bounds.hpp).
+// remaining steps by the projection bound and the domain's bound (bounds.hpp).
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <memory>
@@ -46,7 +47,8 @@ public:
     state_engine(const typename D::instance& in, const model::ground_problem& g, strategy::strategy_table strategies,
                  const solve_options& opt, search_limits limits = {})
         : in_(&in), g_(&g), strat_(std::move(strategies)), opt_(opt), limits_(limits), start_(clock::now()),
-          cache_(in, g, stats_), vars_(g), layout_(vars_), gen_(g, vars_), checks_(in, g, vars_, strat_, cache_) {
+          cache_(in, g, stats_), vars_(g), layout_(vars_), gen_(g, vars_), checks_(in, g, vars_, strat_, cache_),
+          domain_bound_(in, g, vars_) {
         for (std::size_t k = 0; k < g.check_names.size(); ++k)
             stats_.checks.push_back({g.check_names[k], label(k), 0, 0, 0, 0});
         init_ = vars_.values(g.initial);
@@ -98,9 +100,17 @@ private:
         stats_.encode_seconds += std::chrono::duration<double>(clock::now() - t0).count();
     }
 
-    /// Whether a generated state of depth t cannot reach the goal by makespan n.
-    bool prune(int t, int n, const std::int32_t* v) const {
+    /// A lower bound on the steps from v to a goal state (model::unreachable: none).
+    int distance(const std::int32_t* v) {
         const int h = (*distance_)(v);
+        if constexpr (domain_goal_bound<D>::active)
+            if (opt_.domain_bound && h != model::unreachable) return std::max(h, domain_bound_(v));
+        return h;
+    }
+
+    /// Whether a generated state of depth t cannot reach the goal by makespan n.
+    bool prune(int t, int n, const std::int32_t* v) {
+        const int h = distance(v);
         return h == model::unreachable || t + h > n || (t == n && !gen_.goal_holds(v));
     }
 
@@ -154,7 +164,7 @@ private:
     }
 
     void first(int n) {
-        depth_first dfs(layout_, gen_, limits_, [this](const std::int32_t* v) { return (*distance_)(v); });
+        depth_first dfs(layout_, gen_, limits_, [this](const std::int32_t* v) { return distance(v); });
         auto prune_at = [&](int t, const std::int32_t* v) { return prune(t, n, v); };
         auto keep = [&](int, const std::int32_t* v, const std::int32_t* parent) { return checks_.passes(v, parent); };
         auto tick = [&] { check_limits(); };
@@ -253,6 +263,7 @@ private:
     successor_generator gen_;
     state_checks<D> checks_;
     std::unique_ptr<goal_distance> distance_;
+    domain_goal_bound<D> domain_bound_;
     std::vector<std::int32_t> init_;
     std::vector<plan>* plans_ = nullptr;
     std::vector<typename state_checks<D>::failure> failures_;

@@ -16,6 +16,7 @@
 #include "../../strategy/check_cache.hpp"
 #include "../../strategy/pre.hpp"
 #include "../../strategy/table.hpp"
+#include "input_reader.hpp"
 
 namespace hybrid::search::states {
 
@@ -35,22 +36,10 @@ public:
             std::vector<model::var_test> guards;
             for (auto l : c.guards) guards.push_back(vars.test(l));
             guards_.push_back(std::move(guards));
-            std::vector<reader> rd;
-            for (const auto& x : c.inputs) {
-                if (x.size == 0) {
-                    rd.push_back({vars.test({x.first, false}), false});
-                } else {
-                    const auto var = vars.var_of(x.first);
-                    if (vars.is_boolean(var) || vars.domain(var) != x.size || vars.atom_of(var, 0) != x.first)
-                        throw usage_error("check '" + g.check_names[c.kind] +
-                                          "' reads a value range that is not one functional fluent");
-                    rd.push_back({{var, 0, true}, true});
-                }
-            }
+            readers_.emplace_back(c.inputs, vars, "check '" + g.check_names[c.kind] + "'");
             std::vector<std::int32_t> read_vars;
             for (const auto& t : guards_.back()) read_vars.push_back(t.var);
-            for (const auto& r : rd) read_vars.push_back(r.test.var);
-            readers_.push_back(std::move(rd));
+            for (auto x : readers_.back().vars()) read_vars.push_back(x);
             vars_read_.push_back(std::move(read_vars));
         }
     }
@@ -111,10 +100,6 @@ public:
     bool is_replan(std::int32_t c) const { return kind(c) == strategy_kind::replan; }
 
 private:
-    struct reader {
-        model::var_test test; ///< a boolean input: this test; a value range: its variable
-        bool range;
-    };
     strategy_kind kind(std::int32_t c) const { return strat_->kinds[g_->checks[c].kind]; }
     bool unchanged(std::int32_t c, const std::int32_t* v, const std::int32_t* parent) const {
         for (auto x : vars_read_[c])
@@ -127,8 +112,7 @@ private:
         return true;
     }
     void read(std::int32_t c, const std::int32_t* v) {
-        values_.clear();
-        for (const auto& r : readers_[c]) values_.push_back(r.range ? v[r.test.var] : (r.test.holds(v) ? 1 : 0));
+        readers_[c].read(v, values_);
         g_->checks[c].canonicalize(values_);
     }
 
@@ -138,7 +122,7 @@ private:
     const strategy::strategy_table* strat_;
     strategy::check_cache<D>* cache_;
     std::vector<std::vector<model::var_test>> guards_;
-    std::vector<std::vector<reader>> readers_;
+    std::vector<input_reader> readers_;
     std::vector<std::vector<std::int32_t>> vars_read_;
     std::vector<std::unordered_set<std::uint64_t>> nogoods_;
     std::vector<int> values_;

@@ -1,0 +1,10 @@
+// A twin of goal_bound_fail.cpp: the goal bound names its function steps.
+#include "mini_domain.hpp"
+struct lamps_left {
+    static void reads(auto& r) { r.template read<mini::on>(0); }
+    static int steps(const mini::instance&, std::span<const int> v) { return v[0] ? 0 : 1; }
+};
+struct bounded_domain : mini::domain {
+    using goal_bound = lamps_left;
+};
+int main() { return hybrid::planner<bounded_domain>(mini::instance{}).problem().num_atoms; }
