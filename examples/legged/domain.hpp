@@ -2,7 +2,9 @@
 // Legged Locomotion (docs/domains/legged.md) in the library's domain language:
 // a four-legged robot lifts and places its legs and shifts its centre of mass
 // over a grid, under two checks: leg reach (per leg) and balance.
+#include <algorithm>
 #include <array>
+#include <cstdlib>
 #include <span>
 #include <string>
 #include <string_view>
@@ -121,11 +123,35 @@ struct balance {
     }
 };
 
+/// A lower bound on the steps to the goal, for the state-space search. A place
+/// step moves no CM (the step shapes), and places one leg; the CM moves one cell
+/// (Chebyshev) per shift. So the steps are at least the CM's distance to the goal
+/// plus one place for each leg that is lifted, or, where every kept state passes
+/// leg reach (Pre or Interleaved), for each leg out of reach of the goal's CM:
+/// it must be placed again before the goal state, which checks it.
+struct legs_to_goal {
+    // values: leg_at(0..3), ground(0..3), cm_at
+    static void reads(auto& r) {
+        for (int l = 0; l < 4; ++l) r.template read<leg_at>(l);
+        for (int l = 0; l < 4; ++l) r.template read<grounded>(l);
+        r.template read<cm_at>();
+    }
+    static int steps(const instance& in, std::span<const int> v, const auto& checked) {
+        const bool reach = checked.template holds<leg_reach>();
+        const cell cm = in.cell_at(v[8]);
+        int places = 0;
+        for (int l = 0; l < 4; ++l)
+            places += !v[4 + l] || (reach && !leg_in_reach(in.geo, in.cell_at(v[l]), in.goal)) ? 1 : 0;
+        return std::max(std::abs(cm.x - in.goal.x), std::abs(cm.y - in.goal.y)) + places;
+    }
+};
+
 struct domain {
     using instance = legged::instance;
     using fluents = hybrid::list<leg_at, grounded, cm_at>;
     using actions = hybrid::list<lift, place, shift>;
     using checks = hybrid::list<leg_reach, balance>;
+    using goal_bound = legs_to_goal;
 
     static void initial(auto& s) {
         const auto& in = s.instance();

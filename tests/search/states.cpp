@@ -251,39 +251,53 @@ TEST_CASE("search/states: every state of every plan is within the reachability b
     }
 }
 
-TEST_CASE("search/states: the manipulation goal bound never exceeds the steps left and keeps every plan") {
-    using D = manipulation::domain;
-    std::vector<std::string> files = test_support::instance_files(test_support::reference_file("tiny"), "manipulation");
-    for (const auto& name : {"manipulation/rm-01.json", "manipulation/rm-02.json"})
-        files.push_back(test_support::instance_file(name));
+/// The domain's goal bound on each file under each spec: the same plans with it as
+/// without, no more states, and at most the steps left on every state of every plan.
+template <class D, class Load>
+void goal_bound_is_admissible(Load load, const std::vector<std::string>& files, const std::vector<std::string>& specs) {
     for (const auto& file : files) {
-        const auto in = manipulation::load_instance(file);
+        const auto in = load(file);
         const auto g = model::lower<D>(in);
         const model::state_variables vars(g);
-        search::states::domain_goal_bound<D> bound(in, g, vars);
         const int n = static_cast<int>(in.horizon);
-        const bool tiny = file.find("tiny") != std::string::npos;
-        const std::string spec = tiny ? "all=none" : "all=int"; // every candidate where they are few
-        solve_options opt{.mode = mode::all, .max_plans = 100000, .domain_bound = false};
-        auto without = solve<D, search::states::state_engine<D>>(in, g, spec, opt, n);
-        opt.domain_bound = true;
-        auto with = solve<D, search::states::state_engine<D>>(in, g, spec, opt, n);
-        CAPTURE(file, spec);
-        CHECK(with.set() == without.set());
-        CHECK(with.stats.states <= without.stats.states);
-        // Admissible on every state of every plan: at most the steps left.
-        auto plans = search::states::state_engine<D>(in, g, table<D>(spec), opt).run(n).plans;
-        CHECK(plans.size() == without.plans.size());
-        for (const auto& p : plans) {
-            std::vector<model::state> history;
-            REQUIRE_FALSE(model::simulator(g).run(p, history));
-            for (int t = 0; t <= n; ++t) {
-                auto v = vars.values(history[t]);
-                CAPTURE(t);
-                CHECK(bound(v.data()) <= n - t);
+        for (const auto& spec : specs) {
+            CAPTURE(file, spec);
+            solve_options opt{.mode = mode::all, .max_plans = 100000, .domain_bound = false};
+            auto without = solve<D, search::states::state_engine<D>>(in, g, spec, opt, n);
+            opt.domain_bound = true;
+            auto with = solve<D, search::states::state_engine<D>>(in, g, spec, opt, n);
+            CHECK(with.set() == without.set());
+            CHECK(with.stats.states <= without.stats.states);
+            std::vector<bool> enforced;
+            for (auto k : table<D>(spec).kinds)
+                enforced.push_back(k == strategy_kind::pre || k == strategy_kind::interleaved);
+            search::states::domain_goal_bound<D> bound(in, g, vars, enforced);
+            for (const auto& text : without.plans) {
+                auto p = parse_plan(g, text);
+                std::vector<model::state> history;
+                REQUIRE_FALSE(model::simulator(g).run(p, history));
+                for (int t = 0; t <= n; ++t) {
+                    auto v = vars.values(history[t]);
+                    CAPTURE(text, t);
+                    CHECK(bound(v.data()) <= n - t);
+                }
             }
         }
     }
+}
+
+TEST_CASE("search/states: the domains' goal bounds never exceed the steps left and keep every plan") {
+    const auto tiny = test_support::reference_file("tiny");
+    auto legged_files = test_support::instance_files(tiny, "legged");
+    goal_bound_is_admissible<legged::domain>(legged::load_instance, legged_files, {"all=none", "all=int", "all=filt"});
+    for (const auto& name : {"legged/ll-01.json", "legged/ll-02.json", "legged/ll-03.json"})
+        legged_files.push_back(test_support::instance_file(name));
+    goal_bound_is_admissible<legged::domain>(legged::load_instance, legged_files, {"all=int", "leg=pre,bal=int"});
+    auto manipulation_files = test_support::instance_files(tiny, "manipulation");
+    goal_bound_is_admissible<manipulation::domain>(manipulation::load_instance, manipulation_files, {"all=none"});
+    for (const auto& name : {"manipulation/rm-01.json", "manipulation/rm-02.json"})
+        manipulation_files.push_back(test_support::instance_file(name));
+    goal_bound_is_admissible<manipulation::domain>(manipulation::load_instance, manipulation_files, {"all=int"});
 }
 
 TEST_CASE("search/states: a layer limit stops the search with partial statistics") {

@@ -18,12 +18,16 @@
 // to a goal state (hybrid::model::unreachable, INT_MAX: none). It must never exceed the
 // true distance (admissible), or plans are lost; the state-space search drops
 // a state of depth t at makespan n when t + steps > n (search/states/bounds.hpp).
+// steps may take a third argument, const hybrid::enforced_checks<domain>&, to rely
+// on a check only where every state the search keeps passes it.
 // A step is any set of actions the step rules allow. Unless they ask for one
 // (s.at_least_one(...)), that includes the empty set: a no-op step, which
 // changes nothing and counts toward the makespan.
 #include <concepts>
 #include <span>
 #include <type_traits>
+#include <utility>
+#include <vector>
 
 #include "action.hpp"
 #include "check.hpp"
@@ -31,6 +35,23 @@
 #include "list.hpp"
 
 namespace hybrid {
+
+/// Which of D's checks every state the search keeps passes, by the strategies of
+/// the run (Pre, Interleaved; not Filter, Replan or none): what a goal bound may
+/// rely on. One flag per entry of D::checks.
+template <class D> class enforced_checks {
+public:
+    explicit enforced_checks(std::vector<bool> by_kind) : by_kind_(std::move(by_kind)) {}
+    template <class C> bool holds() const {
+        static_assert(contains_v<C, typename D::checks>,
+                      "hybrid: enforced_checks<D>::holds<C>: C is not one of D's checks");
+        constexpr std::size_t k = index_of_v<C, typename D::checks>;
+        return k < by_kind_.size() && by_kind_[k];
+    }
+
+private:
+    std::vector<bool> by_kind_;
+};
 
 namespace detail {
 template <class L> struct all_fluents;
@@ -93,9 +114,12 @@ template <class D> constexpr bool check_domain() {
             static_assert(
                 requires(const typename D::instance& in, std::span<const int> v) {
                     { D::goal_bound::steps(in, v) } -> std::convertible_to<int>;
-                },
+                } ||
+                    requires(const typename D::instance& in, std::span<const int> v, const enforced_checks<D>& e) {
+                        { D::goal_bound::steps(in, v, e) } -> std::convertible_to<int>;
+                    },
                 "hybrid: a domain's goal_bound needs static int steps(const instance&, std::span<const int> values) "
-                "and static void reads(auto& r)");
+                "(or with a third argument, const hybrid::enforced_checks<domain>&) and static void reads(auto& r)");
     }
     return true;
 }

@@ -11,6 +11,7 @@
 #include <span>
 #include <vector>
 
+#include "../../model/domain.hpp"
 #include "../../model/ground.hpp"
 #include "../../model/reachability.hpp"
 #include "../../model/state_variables.hpp"
@@ -51,26 +52,33 @@ template <class D> constexpr bool has_goal_bound = requires { typename D::goal_b
 template <class D, bool = has_goal_bound<D>> class domain_goal_bound {
 public:
     static constexpr bool active = false;
-    domain_goal_bound(const typename D::instance&, const model::ground_problem&, const model::state_variables&) {}
+    domain_goal_bound(const typename D::instance&, const model::ground_problem&, const model::state_variables&,
+                      std::vector<bool>) {}
 };
 
 template <class D> class domain_goal_bound<D, true> {
 public:
     static constexpr bool active = true;
-    /// Requires: g is the lowering of D on in (it holds the bound's inputs).
+    /// Requires: g is the lowering of D on in (it holds the bound's inputs);
+    /// enforced: per check kind, whether every state the search keeps passes it.
     domain_goal_bound(const typename D::instance& in, const model::ground_problem& g,
-                      const model::state_variables& vars)
-        : in_(&in), reader_(g.goal_bound_inputs, vars, "the domain's goal_bound") {}
+                      const model::state_variables& vars, std::vector<bool> enforced)
+        : in_(&in), reader_(g.goal_bound_inputs, vars, "the domain's goal_bound"), enforced_(std::move(enforced)) {}
 
     /// D's lower bound on the steps from v to a goal state (model::unreachable: none).
     int operator()(const std::int32_t* v) {
         reader_.read(v, values_);
-        return D::goal_bound::steps(*in_, std::span<const int>(values_));
+        const std::span<const int> values(values_);
+        if constexpr (requires { D::goal_bound::steps(*in_, values, enforced_); })
+            return D::goal_bound::steps(*in_, values, enforced_);
+        else
+            return D::goal_bound::steps(*in_, values);
     }
 
 private:
     const typename D::instance* in_;
     input_reader reader_;
+    enforced_checks<D> enforced_;
     std::vector<int> values_;
 };
 
