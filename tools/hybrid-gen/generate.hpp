@@ -46,12 +46,15 @@ struct generated {
     double seconds = 0;
 };
 
-/// The planners that decide the makespans: L_leg precomputed and L_bal interleaved;
-/// both manipulation checks interleaved (few distinct inputs are ever asked).
-using legged_planner =
-    hybrid::planner<legged::domain, hybrid::Pre<legged::leg_reach>, hybrid::Interleaved<legged::balance>>;
-using manipulation_planner = hybrid::planner<manipulation::domain, hybrid::Interleaved<manipulation::robots_check>,
-                                             hybrid::Interleaved<manipulation::payload_check>>;
+/// The planners that decide the makespans, on the state-space search (docs/search.md:
+/// with the domains' goal bounds it finds FIRST 10-1000x sooner than the SAT search):
+/// L_leg precomputed and L_bal interleaved; both manipulation checks interleaved (few
+/// distinct inputs are ever asked).
+using legged_planner = hybrid::planner<legged::domain, hybrid::search::state_space, hybrid::Pre<legged::leg_reach>,
+                                       hybrid::Interleaved<legged::balance>>;
+using manipulation_planner =
+    hybrid::planner<manipulation::domain, hybrid::search::state_space, hybrid::Interleaved<manipulation::robots_check>,
+                    hybrid::Interleaved<manipulation::payload_check>>;
 
 namespace detail {
 

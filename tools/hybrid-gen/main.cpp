@@ -27,7 +27,7 @@ constexpr const char* usage_text = R"(usage: hybrid-gen --domain legged|manipula
 
 Writes random instances in the format of docs/domains/*.md. A seed always gives
 the same instance. The horizon is the smallest makespan with a feasible plan
-(found by the planner, L_leg=pre,L_bal=int or all=int), plus --slack; a draw with
+(found by the state-space search, L_leg=pre,L_bal=int or all=int), plus --slack; a draw with
 no feasible plan within --max-horizon is drawn again, up to --attempts times.
 
   --domain D          legged or manipulation
