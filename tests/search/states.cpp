@@ -268,10 +268,7 @@ void goal_bound_is_admissible(Load load, const std::vector<std::string>& files, 
             auto with = solve<D, search::states::state_engine<D>>(in, g, spec, opt, n);
             CHECK(with.set() == without.set());
             CHECK(with.stats.states <= without.stats.states);
-            std::vector<bool> enforced;
-            for (auto k : table<D>(spec).kinds)
-                enforced.push_back(k == strategy_kind::pre || k == strategy_kind::interleaved);
-            search::states::domain_goal_bound<D> bound(in, g, vars, enforced);
+            search::states::domain_goal_bound<D> bound(in, g, vars, table<D>(spec).enforced());
             for (const auto& text : without.plans) {
                 auto p = parse_plan(g, text);
                 std::vector<model::state> history;
@@ -288,8 +285,9 @@ void goal_bound_is_admissible(Load load, const std::vector<std::string>& files, 
 
 TEST_CASE("search/states: the domains' goal bounds never exceed the steps left and keep every plan") {
     const auto tiny = test_support::reference_file("tiny");
-    auto legged_files = test_support::instance_files(tiny, "legged");
-    goal_bound_is_admissible<legged::domain>(legged::load_instance, legged_files, {"all=none", "all=int", "all=filt"});
+    goal_bound_is_admissible<legged::domain>(legged::load_instance, test_support::instance_files(tiny, "legged"),
+                                             {"all=none", "all=int", "all=filt", "leg=pre,bal=int"});
+    std::vector<std::string> legged_files;
     for (const auto& name : {"legged/ll-01.json", "legged/ll-02.json", "legged/ll-03.json"})
         legged_files.push_back(test_support::instance_file(name));
     goal_bound_is_admissible<legged::domain>(legged::load_instance, legged_files, {"all=int", "leg=pre,bal=int"});

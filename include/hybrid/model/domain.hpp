@@ -36,6 +36,9 @@
 
 namespace hybrid {
 
+/// Whether D names a goal bound (using goal_bound = ...;).
+template <class D> constexpr bool has_goal_bound = requires { typename D::goal_bound; };
+
 /// Which of D's checks every state the search keeps passes, by the strategies of
 /// the run (Pre, Interleaved; not Filter, Replan or none): what a goal bound may
 /// rely on. One flag per entry of D::checks.
@@ -110,7 +113,7 @@ template <class D> constexpr bool check_domain() {
         static_assert(detail::all_checks<typename D::checks, typename D::instance>::value,
                       "hybrid: every check needs static constexpr std::string_view name and static bool feasible(const "
                       "instance&, int object, std::span<const int> values)");
-        if constexpr (requires { typename D::goal_bound; })
+        if constexpr (has_goal_bound<D>)
             static_assert(
                 requires(const typename D::instance& in, std::span<const int> v) {
                     { D::goal_bound::steps(in, v) } -> std::convertible_to<int>;

@@ -122,7 +122,6 @@ struct ground_problem {
     std::vector<std::string> check_names; ///< per kind
     std::vector<ground_check> checks;
     // the domain's admissible distance to the goal (optional, model/domain.hpp)
-    bool has_goal_bound = false;
     std::vector<check_input> goal_bound_inputs; ///< what it reads, as a check would
 
     literal state(std::int32_t atom, bool value = true) const { return {atom, !value}; }

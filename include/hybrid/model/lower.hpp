@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "context.hpp"
+#include "domain.hpp"
 #include "../detail/gcc_false_positives.hpp"
 
 HYBRID_GCC_FALSE_POSITIVES_OFF
@@ -206,11 +207,10 @@ template <class D> ground_problem detail::lower_checked(const typename D::instan
         }
         ++kind;
     });
-    if constexpr (requires { typename D::goal_bound; }) {
+    if constexpr (has_goal_bound<D>) {
         ground_check reads;
         reads_context<D> r(lay, reads);
         D::goal_bound::reads(r);
-        g.has_goal_bound = true;
         g.goal_bound_inputs = std::move(reads.inputs);
     }
     return g;

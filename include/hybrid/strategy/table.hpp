@@ -21,6 +21,13 @@ struct strategy_table {
             if (x == k) return true;
         return false;
     }
+    /// Per check kind: whether every state the search keeps passes it (Pre, Interleaved),
+    /// what a domain's goal bound may rely on (model/domain.hpp, enforced_checks).
+    std::vector<bool> enforced() const {
+        std::vector<bool> out;
+        for (auto k : kinds) out.push_back(k == strategy_kind::pre || k == strategy_kind::interleaved);
+        return out;
+    }
 };
 
 /// The table of one strategy choice per check kind, each labelled by names[k] (no

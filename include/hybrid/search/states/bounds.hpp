@@ -47,8 +47,6 @@ private:
     std::vector<std::vector<int>> table_;
 };
 
-template <class D> constexpr bool has_goal_bound = requires { typename D::goal_bound; };
-
 template <class D, bool = has_goal_bound<D>> class domain_goal_bound {
 public:
     static constexpr bool active = false;

@@ -48,7 +48,7 @@ public:
                  const solve_options& opt, search_limits limits = {})
         : in_(&in), g_(&g), strat_(std::move(strategies)), opt_(opt), limits_(limits), start_(clock::now()),
           cache_(in, g, stats_), vars_(g), layout_(vars_), gen_(g, vars_), checks_(in, g, vars_, strat_, cache_),
-          domain_bound_(in, g, vars_, enforced(strat_)) {
+          domain_bound_(in, g, vars_, strat_.enforced()) {
         for (std::size_t k = 0; k < g.check_names.size(); ++k)
             stats_.checks.push_back({g.check_names[k], label(k), 0, 0, 0, 0});
         init_ = vars_.values(g.initial);
@@ -80,13 +80,6 @@ private:
     }
 
     struct limit_reached {};
-
-    /// Per check kind: whether every kept state passes it (what a goal bound may rely on).
-    static std::vector<bool> enforced(const strategy::strategy_table& s) {
-        std::vector<bool> out;
-        for (auto k : s.kinds) out.push_back(k == strategy_kind::pre || k == strategy_kind::interleaved);
-        return out;
-    }
 
     double elapsed() const { return std::chrono::duration<double>(clock::now() - start_).count(); }
     void check_limits() const {
