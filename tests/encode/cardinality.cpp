@@ -69,25 +69,4 @@ TEST_CASE("conjunction: defined exactly") {
     }
 }
 
-TEST_CASE("at_least_counter: every row defined exactly, rows grown in any order") {
-    for (int k = 1; k <= 6; ++k)
-        for (bool descending : {false, true}) {
-            clause_buffer buf;
-            std::vector<lit> x;
-            for (int i = 0; i < k; ++i) x.push_back(lit::positive(buf.new_var()));
-            encode::at_least_counter counter(x);
-            std::vector<lit> at_least(k + 3);
-            for (int j = 1; j <= k + 2; ++j) {
-                int row = descending ? k + 3 - j : j;
-                at_least[row] = counter.at_least(buf, row);
-            }
-            for (std::uint32_t in = 0; in < (1u << k); ++in) {
-                CAPTURE(k, descending, in);
-                auto ms = models(buf, k, in);
-                REQUIRE(ms.size() == 1);
-                for (int j = 1; j <= k + 2; ++j) CHECK(value(ms[0], at_least[j]) == (std::popcount(in) >= j));
-            }
-        }
-}
-
 } // namespace cardinality_test

@@ -34,6 +34,7 @@ namespace {
 
 struct enumeration {
     std::uint64_t models = 0;         ///< count_models projected on the actions
+    std::uint64_t total_models = 0;   ///< count_models on every variable (decision nogoods)
     std::vector<std::string> plans;   ///< by blocking clauses, in order
     std::vector<std::string> invalid; ///< plans the simulator rejects
 };
@@ -53,6 +54,12 @@ enumeration enumerate_candidates(const typename D::instance& in, int n,
             for (std::int32_t a = 0; a < g.num_actions; ++a) actions.push_back(enc.action_var(t, a));
         out.models = s.count_models(actions);
     }
+    {
+        sat::solver<> s;
+        encode::encoder enc(g, bounds);
+        enc.add_goal(s, n);
+        out.total_models = s.count_models({});
+    }
     sat::solver<> s;
     encode::encoder enc(g, bounds);
     enc.add_goal(s, n);
@@ -60,7 +67,7 @@ enumeration enumerate_candidates(const typename D::instance& in, int n,
         auto p = enc.extract([&](sat::var v) { return s.model_value(v) == sat::lbool::true_; }, n);
         out.plans.push_back(canonical(g, p));
         if (auto why = model::validate<D>(in, g, p, false)) out.invalid.push_back(out.plans.back() + ": " + *why);
-        s.add_clause(enc.blocking_clause(s, p));
+        s.add_clause(enc.blocking_clause(p));
     }
     return out;
 }
@@ -74,6 +81,7 @@ template <class D> void check_candidates(const typename D::instance& in, int n, 
         CAPTURE(with_units);
         auto e = enumerate_candidates<D>(in, n, with_units ? &units : nullptr);
         CHECK(e.models == reference);
+        CHECK(e.total_models == reference); // a model is fixed by its actions
         CHECK(e.plans.size() == reference);
         CHECK(std::set<std::string>(e.plans.begin(), e.plans.end()).size() == e.plans.size());
         CHECK(e.invalid.empty());

@@ -1,5 +1,7 @@
-// Projected model enumeration (sat/enumerate.hpp) against brute-force counts.
+// Model enumeration (sat/enumerate.hpp) against brute-force counts.
 #include <catch2/catch.hpp>
+
+#include <set>
 
 #include "sat/internals.hpp"
 
@@ -74,6 +76,57 @@ TEST_CASE("enumeration under assumptions", "[sat][enumerate]") {
         clause_list with = f;
         for (lit a : assumptions) with.push_back({a});
         CHECK(count == brute_force_count(with, n, 0b111100));
+    }
+}
+
+TEST_CASE("without a projection, blocks are decision nogoods that hold under the assumptions", "[sat][enumerate]") {
+    std::mt19937_64 rng(80);
+    for (int round = 0; round < 100; ++round) {
+        const int n = 6 + static_cast<int>(rng() % 6);
+        const clause_list f = random_formula(rng, n, n, 2, 4);
+        const std::vector<lit> assumptions{lit::make(0, rng() & 1)};
+        solver<> s;
+        load(s, f, n);
+        clause_list with = f;
+        with.push_back({assumptions[0]});
+        const std::uint64_t under = s.enumerate({}, 0, [](const solver<>&) { return true; }, assumptions);
+        CHECK(under == brute_force_count(with, n, (1u << n) - 1));
+        // Each block names the assumption, so the models outside it remain.
+        CHECK(under + s.count_models({}) == brute_force_count(f, n, (1u << n) - 1));
+    }
+}
+
+namespace {
+/// Enumerates inside one solve, as the planner does: each total assignment is
+/// recorded and refused with its decision nogood.
+struct enumerate_in_search {
+    std::vector<std::vector<lbool>> models;
+    std::vector<lit> nogood;
+    template <class S> bool check_model(S& s) {
+        std::vector<lbool> m;
+        for (var v = 0; v < s.num_vars(); ++v) m.push_back(s.value(v));
+        models.push_back(std::move(m));
+        s.decision_nogood(nogood);
+        s.add_clause_during_search(nogood, clause_kind::permanent);
+        return false;
+    }
+};
+} // namespace
+
+TEST_CASE("decision nogoods inside the search visit every model once", "[sat][enumerate]") {
+    std::mt19937_64 rng(81);
+    for (int round = 0; round < 200; ++round) {
+        const int n = 1 + static_cast<int>(rng() % 14);
+        const clause_list f = random_formula(rng, n, static_cast<int>(rng() % (3 * n + 1)), 1, 5);
+        enumerate_in_search p;
+        solver<enumerate_in_search> s(p);
+        load(s, f, n);
+        INFO("round " << round << " n " << n);
+        CHECK(s.solve() == result::unsat);
+        CHECK(p.models.size() == brute_force_count(f, n, (1u << n) - 1));
+        std::set<std::vector<lbool>> distinct(p.models.begin(), p.models.end());
+        CHECK(distinct.size() == p.models.size());
+        for (const auto& m : p.models) CHECK(satisfies(f, m));
     }
 }
 

@@ -7,7 +7,6 @@
 // at-least-one is the unit s_{k-1}. 3k clauses and k auxiliaries instead of
 // k²/2 binary clauses; s_{k-1} doubles as the "some member is true" literal.
 #include <initializer_list>
-#include <optional>
 #include <span>
 #include <vector>
 
@@ -57,69 +56,5 @@ template <clause_sink S> sat::lit conjunction(S& s, std::span<const sat::lit> x)
     std::vector<sat::lit> scratch;
     return conjunction(s, x, scratch);
 }
-
-/// Rows of "at least j of x_0..x_i", grown on demand (used to block plans that
-/// add actions to a step). Row 1 is the ladder without at-most-one.
-class at_least_counter {
-public:
-    explicit at_least_counter(std::vector<sat::lit> x) : x_(std::move(x)) {}
-
-    /// "at least k of x are true" (k >= 1); false literal when k > size.
-    template <clause_sink S> sat::lit at_least(S& s, std::size_t k) {
-        if (k > x_.size()) {
-            if (!false_) {
-                false_ = sat::lit::positive(s.new_var());
-                clause(s, {~*false_});
-            }
-            return *false_;
-        }
-        while (rows_.size() < k) add_row(s);
-        return rows_[k - 1].back();
-    }
-
-    /// The same literal, if it exists already (no clause to add).
-    std::optional<sat::lit> at_least_if_ready(std::size_t k) const {
-        if (k > x_.size()) return false_;
-        if (rows_.size() < k) return std::nullopt;
-        return rows_[k - 1].back();
-    }
-
-private:
-    template <clause_sink S> void add_row(S& s) {
-        std::size_t j = rows_.size() + 1; // this row counts "at least j"
-        std::vector<sat::lit> row(x_.size(), sat::no_lit);
-        for (std::size_t i = j - 1; i < x_.size(); ++i) {
-            if (j == 1 && i == 0) {
-                row[i] = x_[0];
-                continue;
-            }
-            sat::lit r = sat::lit::positive(s.new_var());
-            bool has_prev = i > j - 1; // R[j][i-1] exists (else it is false)
-            sat::lit a = has_prev ? row[i - 1] : sat::no_lit;
-            if (j == 1) { // R <-> A ∨ x
-                clause(s, {~x_[i], r});
-                clause(s, {~a, r});
-                clause(s, {~r, a, x_[i]});
-            } else {
-                sat::lit b = rows_[j - 2][i - 1];
-                clause(s, {~b, ~x_[i], r}); // B ∧ x -> R
-                if (has_prev) {
-                    clause(s, {~a, r});        // A -> R
-                    clause(s, {~r, a, b});     // R -> A ∨ B
-                    clause(s, {~r, a, x_[i]}); // R -> A ∨ x
-                } else {
-                    clause(s, {~r, b});
-                    clause(s, {~r, x_[i]});
-                }
-            }
-            row[i] = r;
-        }
-        rows_.push_back(std::move(row));
-    }
-
-    std::vector<sat::lit> x_;
-    std::vector<std::vector<sat::lit>> rows_;
-    std::optional<sat::lit> false_;
-};
 
 } // namespace hybrid::encode

@@ -13,9 +13,9 @@
 // activation literal for the incremental horizon. Given reachability units,
 // each state also gets the facts the reachability bounds rule out (implied
 // clauses: the same models).
+#include <algorithm>
 #include <cstdint>
 #include <map>
-#include <optional>
 #include <span>
 #include <vector>
 
@@ -94,41 +94,22 @@ public:
         return p;
     }
 
-    /// A clause that every plan but p satisfies: at some step, an action of p
-    /// is missing, or the step has more actions than p's.
-    template <clause_sink S> std::vector<sat::lit> blocking_clause(S& s, const plan& p) {
+    /// A clause that every plan but p satisfies: at some step, an action of p is
+    /// missing or another enabled action is there. (A running search blocks its model
+    /// by the solver's decision nogood instead, which is shorter.)
+    std::vector<sat::lit> blocking_clause(const plan& p) const {
         std::vector<sat::lit> c;
+        std::vector<char> in_step(static_cast<std::size_t>(g_->num_actions));
         for (int t = 0; t < static_cast<int>(p.steps.size()); ++t) {
-            for (auto a : p.steps[t]) c.push_back(sat::lit::negative(action_var(t, a)));
-            c.push_back(counter(t).at_least(s, p.steps[t].size() + 1));
-        }
-        return c;
-    }
-
-    /// The blocking clause of p if it needs no new variable (its counters exist).
-    std::optional<std::vector<sat::lit>> blocking_clause_if_ready(const plan& p) {
-        std::vector<sat::lit> c;
-        for (int t = 0; t < static_cast<int>(p.steps.size()); ++t) {
-            auto l = counter(t).at_least_if_ready(p.steps[t].size() + 1);
-            if (!l) return std::nullopt;
-            for (auto a : p.steps[t]) c.push_back(sat::lit::negative(action_var(t, a)));
-            c.push_back(*l);
+            std::fill(in_step.begin(), in_step.end(), 0);
+            for (auto a : p.steps[t]) in_step[static_cast<std::size_t>(a)] = 1;
+            for (std::int32_t a = 0; a < g_->num_actions; ++a)
+                if (g_->enabled[a]) c.push_back(sat::lit::make(action_var(t, a), in_step[static_cast<std::size_t>(a)] != 0));
         }
         return c;
     }
 
 private:
-    at_least_counter& counter(int t) {
-        while (static_cast<int>(counters_.size()) <= t) {
-            int u = static_cast<int>(counters_.size());
-            std::vector<sat::lit> x;
-            for (std::int32_t a = 0; a < g_->num_actions; ++a)
-                if (g_->enabled[a]) x.push_back(sat::lit::positive(action_var(u, a)));
-            counters_.emplace_back(std::move(x));
-        }
-        return counters_[t];
-    }
-
     template <clause_sink S> sat::var fresh_block(S& s, std::int32_t n) {
         sat::var first = s.new_var();
         for (std::int32_t k = 1; k < n; ++k) s.new_var();
@@ -239,7 +220,6 @@ private:
     std::vector<std::vector<std::int32_t>> makes_true_, makes_false_;
     std::vector<char> in_group_;
     std::vector<sat::var> state_base_, action_base_;
-    std::vector<at_least_counter> counters_;
     std::map<int, sat::lit> activation_;
     std::vector<sat::lit> scratch_;
 };

@@ -20,6 +20,7 @@ template <class P> result solver<P>::solve(std::span<const lit> assumptions) {
     const auto start = std::chrono::steady_clock::now();
     ++stats_.solves;
     model_.clear();
+    model_nogood_.clear();
     failed_.clear();
     assumptions_.assign(assumptions.begin(), assumptions.end());
     for (lit a : assumptions_)
@@ -39,6 +40,7 @@ template <class P> result solver<P>::solve(std::span<const lit> assumptions) {
     if (r == result::sat) {
         model_.resize(vars_.size());
         for (var v = 0; v < num_vars(); ++v) model_[v] = value(v);
+        decision_nogood(model_nogood_);
     }
     if (decision_level() > 0)
         backtrack(0);

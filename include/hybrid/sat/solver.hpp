@@ -95,7 +95,12 @@ public:
     int decision_level() const { return static_cast<int>(trail_limits_.size()); }
     void add_clause_during_search(std::span<const lit> literals, clause_kind kind = clause_kind::learnt);
 
-    // --- projected model enumeration (enumerate.hpp) ------------------------------------------
+    // --- model enumeration (enumerate.hpp) ----------------------------------------------------
+    // Every literal of a total assignment the search reaches is a decision or implied by the
+    // decisions and the clauses, so the clause of the decisions' negations is false on that
+    // assignment alone among the models: it blocks one model with no new variable.
+    void decision_nogood(std::vector<lit>& out) const; // of the current assignment (inside check_model)
+    const std::vector<lit>& model_nogood() const { return model_nogood_; } // of the model, after sat
     template <class OnModel>
     std::uint64_t enumerate(std::span<const var> projection, std::uint64_t limit, OnModel&& on_model,
                             std::span<const lit> assumptions = {});
@@ -219,6 +224,7 @@ private:
     statistics stats_;
     bool okay_ = true; // false once the formula is unsat
     std::vector<lbool> model_;
+    std::vector<lit> model_nogood_; // decision_nogood() of model_
     std::chrono::steady_clock::time_point deadline_;
     std::int64_t conflict_budget_end_ = -1;
     result search();

@@ -6,9 +6,14 @@
 // reaches the policies' hooks through composition_hooks (engine.hpp builds
 // them), so a domain's 8^k compositions share at most four cores.
 //
-// Enumeration (ALL) blocks each plan with a clause over its actions inside the
-// running search (the core is asked about every total assignment). Only a
-// restart verdict leaves the search for good, since starting afresh is what it means.
+// Enumeration (ALL) goes on inside the running search (the core is asked about
+// every total assignment): a plan, or a discarded candidate, is excluded by the
+// solver's decision nogood, which backjumps to the last decision and flips it
+// (clasp's enumeration by backtracking, with the nogood kept so that restarts
+// stay free). Models are plans one to one, since the encoding defines every
+// other variable exactly, so this is exact and duplicate-free on the step sets.
+// Only a restart verdict leaves the search for good, since starting afresh is
+// what it means; the fresh solver gets each kept plan's clause over the actions.
 #include <algorithm>
 #include <cassert>
 #include <chrono>
@@ -104,10 +109,9 @@ private:
     struct limit_reached {};
     /// Where the search goes after a total assignment.
     enum class next_step {
-        resume,          ///< clauses were added inside the search: it goes on
-        block_and_solve, ///< pending_ must be blocked between solves (its clause needs new variables)
-        rebuild,         ///< a fresh solver with everything kept
-        done,            ///< the run is over
+        resume,  ///< clauses were added inside the search: it goes on
+        rebuild, ///< a fresh solver with everything kept
+        done,    ///< the run is over
     };
 
     double elapsed() const { return std::chrono::duration<double>(clock::now() - start_).count(); }
@@ -266,28 +270,20 @@ private:
         }
     }
 
-    /// Blocks p between solves.
+    /// Blocks p in a fresh solver.
     void block(const plan& p) {
-        auto c = encoder_->blocking_clause(*solver_, p);
+        auto c = encoder_->blocking_clause(p);
         if (incremental_) c.push_back(~activation_);
         solver_->add_clause(c);
     }
 
-    /// Blocks p inside the running search; false when that needs new variables.
-    bool block_in_search(const plan& p) {
-        auto c = encoder_->blocking_clause_if_ready(p);
-        if (!c) return false;
-        if (incremental_) c->push_back(~activation_);
-        solver_->add_clause_during_search(*c, sat::clause_kind::permanent);
-        return true;
-    }
-
-    /// Excludes candidate p from the running search (or right after it, when
-    /// its clause needs new variables).
-    next_step exclude(plan p) {
-        if (block_in_search(p)) return next_step::resume;
-        pending_ = std::move(p);
-        return next_step::block_and_solve;
+    /// Excludes the current total assignment from the running search: its
+    /// decision nogood (under the incremental makespan, the activation is one
+    /// of the decisions, so the nogood holds at this makespan only).
+    next_step exclude_current() {
+        solver_->decision_nogood(nogood_buffer_);
+        solver_->add_clause_during_search(nogood_buffer_, sat::clause_kind::permanent);
+        return next_step::resume;
     }
 
     /// Adds the nogoods recorded since the last time to the running search, in every state.
@@ -343,8 +339,8 @@ private:
                 return next_step::done;
             }
             if (opt_.keep_plans) plans_->push_back(p);
-            if constexpr (Vets) found_.push_back(p); // a restart must keep it blocked
-            return exclude(std::move(p));
+            if constexpr (Vets) found_.push_back(std::move(p)); // a restart must keep it blocked
+            return exclude_current();
         }
         ++stats_.infeasible_all;
         ++refuted_since_restart_;
@@ -354,8 +350,8 @@ private:
         if (throw_later_) return next_step::done;
         switch (v) {
         case verdict::discard:
-            discarded_.push_back(p); // stays excluded across restarts
-            return exclude(std::move(p));
+            discarded_.push_back(std::move(p)); // stays excluded across restarts
+            return exclude_current();
         case verdict::forbid:
             return apply_new_nogoods();
         default:
@@ -396,9 +392,7 @@ private:
             while (solve_once() == sat::result::sat) {
                 if (throw_later_) throw limit_reached{};
                 if (next_ == next_step::done) return;
-                if (next_ == next_step::block_and_solve) {
-                    block(pending_);
-                } else if (next_ == next_step::rebuild) {
+                if (next_ == next_step::rebuild) {
                     ++stats_.restarts;
                     build(n);
                 }
@@ -449,7 +443,7 @@ private:
     sat::lit activation_ = sat::no_lit;
     std::vector<plan>* plans_ = nullptr;
     std::vector<plan> found_, discarded_; // blocks a restart must keep: feasible plans, discarded candidates
-    plan pending_;
+    std::vector<sat::lit> nogood_buffer_;
     next_step next_ = next_step::done;
     nogood_store nogoods_;
     std::uint64_t refuted_since_restart_ = 0;
