@@ -89,7 +89,8 @@ TEST_CASE("without a projection, blocks are decision nogoods that hold under the
         load(s, f, n);
         clause_list with = f;
         with.push_back({assumptions[0]});
-        const std::uint64_t under = s.enumerate({}, 0, [](const solver<>&) { return true; }, assumptions);
+        const std::uint64_t under = s.enumerate(
+            {}, 0, [](const solver<>&) { return true; }, assumptions);
         CHECK(under == brute_force_count(with, n, (1u << n) - 1));
         // Each block names the assumption, so the models outside it remain.
         CHECK(under + s.count_models({}) == brute_force_count(f, n, (1u << n) - 1));

@@ -104,7 +104,8 @@ public:
             std::fill(in_step.begin(), in_step.end(), 0);
             for (auto a : p.steps[t]) in_step[static_cast<std::size_t>(a)] = 1;
             for (std::int32_t a = 0; a < g_->num_actions; ++a)
-                if (g_->enabled[a]) c.push_back(sat::lit::make(action_var(t, a), in_step[static_cast<std::size_t>(a)] != 0));
+                if (g_->enabled[a])
+                    c.push_back(sat::lit::make(action_var(t, a), in_step[static_cast<std::size_t>(a)] != 0));
         }
         return c;
     }
