@@ -1,7 +1,7 @@
 // strategy/engine.hpp: Replan's and Filter's refutations are true, a throwing
 // check stops the run with a check_error naming it, FIRST gives one plan, ALL
 // respects max_plans, a timeout gives partial statistics, Pre refuses an input
-// space that is too large.
+// space that is too large, warm restarts change no plan.
 #include <catch2/catch.hpp>
 
 #include "legged/domain.hpp"
@@ -70,6 +70,30 @@ TEST_CASE("Replan and Filter: each refutation is violated by its candidate") {
     }
     CHECK(check_refutations<legged::domain>(legged_in, "leg=pre,bal=repl") > 0);
     CHECK(check_refutations<legged::domain>(legged_in, "leg=filt,bal=repl-inc") > 0);
+}
+
+TEST_CASE("warm restarts leave Replan's plans unchanged") {
+    auto legged_in = legged::load_instance(reference_file("tiny/tl-02.json"));
+    auto manip_in = manipulation::load_instance(reference_file("tiny/tm-01.json"));
+    auto compare = [](const auto& d, const auto& in, const std::string& spec) {
+        using D = std::remove_cvref_t<decltype(d)>;
+        CAPTURE(spec);
+        hybrid::solve_options opt{.mode = hybrid::mode::all};
+        opt.batch = 2; // so that the tiny instances restart in batch mode too
+        opt.warm_restarts = false;
+        const auto cold = run_spec<D>(in, spec, opt);
+        opt.warm_restarts = true;
+        const auto warm = run_spec<D>(in, spec, opt);
+        CHECK(warm.stats.restarts > 0);
+        CHECK(warm.invalid.empty());
+        CHECK(warm.plan_set() == cold.plan_set());
+        CHECK(warm.plans.size() == cold.plans.size());
+    };
+    for (const std::string spec : {"all=repl", "all=repl-batch"}) {
+        compare(legged::domain{}, legged_in, spec);
+        compare(manipulation::domain{}, manip_in, spec);
+    }
+    compare(legged::domain{}, legged_in, "leg=pre,bal=repl");
 }
 
 TEST_CASE("a check that throws stops the run with a check_error naming the check and its input") {

@@ -2,6 +2,9 @@
 // Decisions: EVSIDS (Moskewicz et al., Chaff 2001, in MiniSat's exponential form: bump by
 // a growing increment instead of decaying every activity), with rescaling before the
 // doubles overflow, and phase saving (Pipatsrisawat & Darwiche, SAT 2007).
+#include <algorithm>
+#include <cassert>
+
 #include "solver.hpp"
 
 namespace hybrid::sat {
@@ -26,6 +29,13 @@ template <class P> inline void solver<P>::bump_clause(clause_ref c) {
 template <class P> inline void solver<P>::decay_activities() {
     var_increment_ /= config_.var_decay;
     clause_increment_ /= config_.clause_decay;
+}
+
+/// Requires: decision level 0 in `from` (between solves).
+template <class P> template <class Q> void solver<P>::adopt_phases(const solver<Q>& from) {
+    assert(from.decision_level() == 0);
+    const std::size_t n = std::min(phase_.size(), from.phase_.size());
+    std::copy(from.phase_.begin(), from.phase_.begin() + static_cast<std::ptrdiff_t>(n), phase_.begin());
 }
 
 template <class P> lit solver<P>::pick_branch() {

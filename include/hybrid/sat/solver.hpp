@@ -78,6 +78,11 @@ public:
     // --- solving (search.hpp) -----------------------------------------------------------------
     result solve(std::span<const lit> assumptions = {});
 
+    /// Takes the saved phases of `from` for the variables both have, and none of its
+    /// clauses: a fresh solver of the same encoding then first tries the assignment
+    /// `from` last had. Between solves (decide.hpp).
+    template <class Q> void adopt_phases(const solver<Q>& from);
+
     // --- read state after a solve (search.hpp, assumptions.hpp) --------------------------------
     lbool model_value(var v) const { return static_cast<std::size_t>(v) < model_.size() ? model_[v] : lbool::undef; }
     lbool model_value(lit l) const { return l.negated() ? flip(model_value(l.variable())) : model_value(l.variable()); }
@@ -107,6 +112,7 @@ public:
     std::uint64_t count_models(std::span<const var> projection, std::uint64_t limit = 0);
 
 private:
+    template <class Q> friend class solver;
     friend struct detail::solver_internals;
     static constexpr bool is_plain = std::is_void_v<Propagator>;
     using propagator_pointer = std::conditional_t<is_plain, no_propagator, Propagator*>;

@@ -247,6 +247,15 @@ private:
         stats_.encode_seconds += std::chrono::duration<double>(clock::now() - t0).count();
     }
 
+    /// A restart: a fresh solver at makespan n with everything kept (build); with
+    /// warm restarts, it takes the old one's saved phases, not its clauses.
+    void restart(int n) {
+        auto old_propagator = std::move(propagator_); // the old solver points to it
+        auto old = std::move(solver_);
+        build(n);
+        if (opt_.warm_restarts) solver_->adopt_phases(*old);
+    }
+
     /// The reachability units of the ground problem, computed once (none when the options say so).
     const encode::reachability_units* bounds() {
         if (!opt_.reachability_units) return nullptr;
@@ -394,7 +403,7 @@ private:
                 if (next_ == next_step::done) return;
                 if (next_ == next_step::rebuild) {
                     ++stats_.restarts;
-                    build(n);
+                    restart(n);
                 }
             }
             if (stats_.plans > 0) return; // the smallest makespan (incremental) is done

@@ -48,6 +48,10 @@ struct solve_options {
     /// hook of model/check.hpp) in Interleaved and Replan: the same plans; false
     /// gives one nogood per failing input.
     bool check_explanations = true;
+    /// A Replan restart's fresh solver takes the old one's saved phases (so it
+    /// first tries the refuted candidate's assignment), not its clauses: the same
+    /// plans; false starts each search cold, as a new planner call would.
+    bool warm_restarts = true;
     /// Prune the state-space search by the domain's own admissible bound (a domain's
     /// `goal_bound`, model/domain.hpp) besides the generic one: the same plans.
     bool domain_bound = true;
