@@ -83,6 +83,13 @@ struct leg_reach {
     static bool feasible(const instance& in, int, std::span<const int> v) {
         return legged::leg_in_reach(in.geo, in.cell_at(v[0]), in.cell_at(v[1]));
     }
+    /// A failure holds for the leg on any cell out of reach of the same CM, so
+    /// one nogood forbids them all (Replan's; Interleaved keeps the cell as it is).
+    static void explain(const instance& in, int, std::span<const int> v, hybrid::check_explanation& e) {
+        const cell cm = in.cell_at(v[1]);
+        for (int c = 0; c < in.cells(); ++c)
+            if (!legged::leg_in_reach(in.geo, in.cell_at(c), cm)) e.allow(0, c);
+    }
 };
 
 /// L_bal: the CM is strictly inside the support polygon of the grounded legs.

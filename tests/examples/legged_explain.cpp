@@ -1,6 +1,7 @@
-// legged::balance::explain (examples/legged/domain.hpp): every input an
-// explanation covers fails, checked against the check itself over whole input
-// spaces of small grids, and by sampling on the shipped instances.
+// legged::balance::explain and legged::leg_reach::explain (examples/legged/
+// domain.hpp): every input an explanation covers fails, checked against the
+// check itself over whole input spaces (small grids; leg reach on every shipped
+// instance), and by sampling on the shipped instances.
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -151,6 +152,33 @@ TEST_CASE("balance explanations are sound on the shipped instances (sampled)", "
             REQUIRE(passing == 0);
         }
         CHECK(explained > 0);
+    }
+}
+
+TEST_CASE("leg reach explanations are sound and widen every failure, on the shipped instances", "[examples][legged]") {
+    for (const auto& file : shipped_instance_files("legged")) {
+        const auto in = legged::load_instance(file);
+        INFO(file);
+        const std::array<std::int32_t, 2> domains{in.cells(), in.cells()};
+        std::size_t failing = 0, widened = 0;
+        for (int leg = 0; leg < in.cells(); ++leg)
+            for (int cm = 0; cm < in.cells(); ++cm) {
+                const std::array<int, 2> v{leg, cm};
+                if (legged::leg_reach::feasible(in, 0, v)) continue;
+                ++failing;
+                hybrid::check_explanation e(domains);
+                e.allow(0, leg);
+                e.allow(1, cm);
+                legged::leg_reach::explain(in, 0, v, e);
+                REQUIRE(e.covers(v));
+                CHECK(e.count(1) == 1);
+                widened += e.count(0) > 1;
+                // The leg's input admits exactly the cells out of reach of this CM.
+                for (int other = 0; other < in.cells(); ++other)
+                    REQUIRE(e.allowed(0, other) == !legged::leg_reach::feasible(in, 0, std::array{other, cm}));
+            }
+        CHECK(failing > 0);
+        CHECK(widened > 0);
     }
 }
 
