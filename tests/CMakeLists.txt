@@ -27,6 +27,8 @@ endfunction()
 find_package(Catch2 2.13 REQUIRED)
 add_library(hybrid_catch_main OBJECT catch_main.cpp)
 target_link_libraries(hybrid_catch_main PUBLIC Catch2::Catch2)
+# The runner only parses options and reports: unoptimised, 10 s of CPU against 13 s at -O1.
+target_compile_options(hybrid_catch_main PRIVATE $<$<CONFIG:Release>:-O0>)
 # The toy domain's planners, compiled once for every test that dispatches on it.
 add_library(hybrid_toy_planners STATIC support/toy_planners.cpp)
 target_link_libraries(hybrid_toy_planners PRIVATE hybrid_dev)

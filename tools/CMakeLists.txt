@@ -5,9 +5,10 @@ function(hybrid_add_tool name)
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples ${PROJECT_SOURCE_DIR}/tools)
 endfunction()
 
-# hybrid_front_end(SOURCE...) — units that parse options, read and write files and
-# dispatch to the domains' units, with no search of their own: -O1 halves their
-# build (hybrid-bench/main.cpp: 18.7 s of CPU against 34.6 s at -O3).
+# hybrid_front_end(SOURCE...) — units with no search of their own: they parse
+# options, read and write files, and dispatch to engines that come compiled from
+# examples/<domain>/planners.cpp. -O1 halves their build (hybrid-bench/main.cpp:
+# 18.7 s of CPU against 34.6 s at -O3; hybrid-plan/legged.cpp 12.9 s against 17.3 s).
 function(hybrid_front_end)
   set_source_files_properties(${ARGN} DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}
     PROPERTIES COMPILE_OPTIONS $<$<CONFIG:Release>:-O1>)

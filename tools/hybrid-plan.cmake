@@ -5,4 +5,4 @@ hybrid_add_tool(hybrid-plan
   hybrid-plan/legged.cpp
   hybrid-plan/manipulation.cpp)
 target_link_libraries(hybrid-plan PRIVATE hybrid_legged_planners hybrid_manipulation_planners)
-hybrid_front_end(hybrid-plan/main.cpp)
+hybrid_front_end(hybrid-plan/main.cpp hybrid-plan/legged.cpp hybrid-plan/manipulation.cpp)
