@@ -48,9 +48,10 @@ for f in "$cnf_dir"/*.cnf; do
     echo "compare.sh: $name: answers differ (hybrid $ch, minisat $cm, cadical $cc)" >&2
     exit 1
   fi
-  pps=$(echo "$props / ($secs + 0.000001)" | bc -l)
+  # awk, not bc: hybrid-sat prints short solve times in scientific notation (4.6888e-05)
+  mpps=$(awk -v p="$props" -v s="$secs" 'BEGIN { print p / (s + 0.000001) / 1000000 }')
   printf '| %s | %.3f | %.3f | %.3f | %.2fM | %.2f | %.2f |\n' "$name" "$th" "$tm" "$tc" \
-    "$(echo "$pps / 1000000" | bc -l)" "$(echo "$th / $tm" | bc -l)" "$(echo "$th / $tc" | bc -l)"
+    "$mpps" "$(echo "$th / $tm" | bc -l)" "$(echo "$th / $tc" | bc -l)"
   total_h=$(echo "$total_h + $th" | bc -l); total_m=$(echo "$total_m + $tm" | bc -l); total_c=$(echo "$total_c + $tc" | bc -l)
 done
 printf '| **total** | **%.3f** | **%.3f** | **%.3f** | | **%.2f** | **%.2f** |\n' "$total_h" "$total_m" "$total_c" \
