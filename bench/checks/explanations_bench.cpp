@@ -10,9 +10,7 @@
 //   explanations_bench SEEDS TIMEOUT FILE...
 // EXPLANATIONS_BENCH_ONLY="all=repl first;all=int all" runs only those configurations and modes.
 #include <cstdio>
-#include <cstdlib>
 #include <filesystem>
-#include <set>
 #include <string>
 
 #include <hybrid/plan.hpp>
@@ -28,47 +26,16 @@ bench::off_on_summary summary;
 
 template <class P>
 void compare(const typename P::instance_type& in, const std::string& name, const char* config, hybrid::mode mode,
-             int seeds, double timeout) {
-    const char* mode_name = mode == hybrid::mode::first ? "first" : "all";
-    const std::string key = std::string(config) + " " + mode_name;
-    if (const char* only = std::getenv("EXPLANATIONS_BENCH_ONLY");
-        only && std::string(only).find(key) == std::string::npos)
-        return;
-    for (int seed = 1; seed <= seeds; ++seed) {
-        hybrid::solve_result r[2];
-        std::set<std::string> plans[2];
-        for (int on = 0; on < 2; ++on) {
-            hybrid::solve_options opt{.mode = mode, .timeout = timeout};
-            opt.check_explanations = on == 1;
-            opt.sat.seed = static_cast<std::uint64_t>(seed);
-            P p(in);
-            r[on] = p.solve(opt);
-            if (mode == hybrid::mode::all)
-                for (const auto& x : r[on].plans) plans[on].insert(hybrid::canonical(p.problem(), x));
-        }
-        const auto &off = r[0].stats, &on = r[1].stats;
-        const bool done = !off.timed_out && !on.timed_out;
-        if (done && (off.plans != on.plans || plans[0] != plans[1])) {
-            std::printf("MISMATCH %s %s %s seed %d: %llu plans without explanations, %llu with\n", name.c_str(), config,
-                        mode_name, seed, static_cast<unsigned long long>(off.plans),
-                        static_cast<unsigned long long>(on.plans));
-            status = 1;
-        }
-        std::printf("%-6s %-16s %-5s %4d %6llu %8.3f%s %8.3f%s %9llu %9llu\n", name.c_str(), config, mode_name, seed,
-                    static_cast<unsigned long long>(on.plans), off.time_all, off.timed_out ? "*" : " ", on.time_all,
-                    on.timed_out ? "*" : " ", static_cast<unsigned long long>(off.conflicts),
-                    static_cast<unsigned long long>(on.conflicts));
-        std::fflush(stdout);
-        summary.add(key, off, on);
-    }
+             const bench::off_on_arguments& args) {
+    const auto explanations = [](hybrid::solve_options& opt, bool on) { opt.check_explanations = on; };
+    if (!bench::compare_off_on<P>(in, name, config, mode, args, summary, "EXPLANATIONS_BENCH_ONLY", explanations))
+        status = 1;
 }
 
 } // namespace
 
 int main(int argc, char** argv) {
     const auto args = bench::parse_off_on(argc, argv, "explanations_bench");
-    const int seeds = args.seeds;
-    const double timeout = args.timeout;
     using namespace hybrid;
     using legged::balance;
     using legged::leg_reach;
@@ -77,15 +44,13 @@ int main(int argc, char** argv) {
         const std::string name = file.stem().string();
         const auto in = legged::load_instance(file.string());
         compare<planner<legged::domain, Interleaved<leg_reach>, Interleaved<balance>>>(in, name, "all=int", mode::all,
-                                                                                       seeds, timeout);
+                                                                                       args);
         compare<planner<legged::domain, Pre<leg_reach>, Interleaved<balance>>>(in, name, "leg=pre,bal=int", mode::all,
-                                                                               seeds, timeout);
+                                                                               args);
         compare<planner<legged::domain, Interleaved<leg_reach, lookahead::on>, Interleaved<balance, lookahead::on>>>(
-            in, name, "all=int-la", mode::all, seeds, timeout);
-        compare<planner<legged::domain, Replan<leg_reach>, Replan<balance>>>(in, name, "all=repl", mode::first, seeds,
-                                                                             timeout);
-        compare<planner<legged::domain, Replan<leg_reach>, Replan<balance>>>(in, name, "all=repl", mode::all, seeds,
-                                                                             timeout);
+            in, name, "all=int-la", mode::all, args);
+        compare<planner<legged::domain, Replan<leg_reach>, Replan<balance>>>(in, name, "all=repl", mode::first, args);
+        compare<planner<legged::domain, Replan<leg_reach>, Replan<balance>>>(in, name, "all=repl", mode::all, args);
     }
     summary.print();
     return status;

@@ -6,9 +6,11 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
+#include <hybrid/plan.hpp>
 #include <hybrid/stats.hpp>
 
 namespace bench {
@@ -63,5 +65,50 @@ private:
     };
     std::map<std::string, means> means_;
 };
+
+/// Runs planner P on `in` once per seed with a setting off, then on (set(options, on)),
+/// and prints one line per seed:
+///   instance config mode seed plans off_s on_s off_conflicts on_conflicts
+/// (a * after a time: timed out). The setting must not change the plans: on ALL the
+/// plan sets are compared (the counts alone at the cap), and a disagreement prints
+/// MISMATCH and returns false. The
+/// environment variable `only`, when set, names the "config mode" keys to run.
+template <class P, class Set>
+bool compare_off_on(const typename P::instance_type& in, const std::string& name, const std::string& config,
+                    hybrid::mode mode, const off_on_arguments& args, off_on_summary& summary, const char* only,
+                    Set&& set) {
+    const char* mode_name = mode == hybrid::mode::first ? "first" : "all";
+    const std::string key = config + " " + mode_name;
+    if (const char* keys = std::getenv(only); keys && std::string(keys).find(key) == std::string::npos) return true;
+    bool agree = true;
+    for (int seed = 1; seed <= args.seeds; ++seed) {
+        hybrid::solve_result r[2];
+        std::set<std::string> plans[2];
+        for (int on = 0; on < 2; ++on) {
+            hybrid::solve_options opt{.mode = mode, .timeout = args.timeout};
+            set(opt, on == 1);
+            opt.sat.seed = static_cast<std::uint64_t>(seed);
+            P p(in);
+            r[on] = p.solve(opt);
+            if (mode == hybrid::mode::all)
+                for (const auto& x : r[on].plans) plans[on].insert(hybrid::canonical(p.problem(), x));
+        }
+        const auto &off = r[0].stats, &on = r[1].stats;
+        // At the cap of ALL each run keeps the first plans it finds: only the counts compare.
+        const bool capped = off.plans >= hybrid::solve_options{}.max_plans;
+        if (!off.timed_out && !on.timed_out && (off.plans != on.plans || (!capped && plans[0] != plans[1]))) {
+            std::printf("MISMATCH %s %s %s seed %d: %llu plans off, %llu on\n", name.c_str(), config.c_str(), mode_name,
+                        seed, static_cast<unsigned long long>(off.plans), static_cast<unsigned long long>(on.plans));
+            agree = false;
+        }
+        std::printf("%-6s %-16s %-5s %4d %6llu %8.3f%s %8.3f%s %9llu %9llu\n", name.c_str(), config.c_str(), mode_name,
+                    seed, static_cast<unsigned long long>(on.plans), off.time_all, off.timed_out ? "*" : " ",
+                    on.time_all, on.timed_out ? "*" : " ", static_cast<unsigned long long>(off.conflicts),
+                    static_cast<unsigned long long>(on.conflicts));
+        std::fflush(stdout);
+        summary.add(key, off, on);
+    }
+    return agree;
+}
 
 } // namespace bench
