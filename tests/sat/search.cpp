@@ -113,6 +113,28 @@ TEST_CASE("add_clause accepts duplicates, tautologies, and literals fixed at lev
     CHECK(s.solve() == result::unsat);
 }
 
+TEST_CASE("raise_activity puts a variable first in the decision order", "[sat][search]") {
+    // x2 -> x0, x2 -> x1, each decided true: x2 first implies the others, x0 first
+    // (then x1) leaves x2 to decide.
+    for (bool x2_first : {false, true}) {
+        CAPTURE(x2_first);
+        hybrid::sat::solver<void> s({.default_phase = true});
+        s.reserve_vars(3);
+        s.add_clause({lit::negative(2), lit::positive(0)});
+        s.add_clause({lit::negative(2), lit::positive(1)});
+        if (x2_first) {
+            s.raise_activity(2, 3e-3);
+        } else {
+            s.raise_activity(0, 3e-3);
+            s.raise_activity(1, 2e-3);
+            s.raise_activity(2, 1e-3);
+        }
+        s.raise_activity(2, 0); // never lowers
+        REQUIRE(s.solve() == result::sat);
+        CHECK(s.stats().decisions == (x2_first ? 1u : 3u));
+    }
+}
+
 TEST_CASE("limits stop the search with unknown, and the solver stays usable", "[sat][search]") {
     std::mt19937_64 rng(8);
     const clause_list f = random_formula(rng, 150, 640, 3, 3);

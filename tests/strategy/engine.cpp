@@ -96,6 +96,27 @@ TEST_CASE("warm restarts leave Replan's plans unchanged") {
     compare(legged::domain{}, legged_in, "leg=pre,bal=repl");
 }
 
+TEST_CASE("the action priority leaves the plans unchanged") {
+    auto legged_in = legged::load_instance(reference_file("tiny/tl-02.json"));
+    auto manip_in = manipulation::load_instance(reference_file("tiny/tm-01.json"));
+    auto compare = [](const auto& d, const auto& in, const std::string& spec) {
+        using D = std::remove_cvref_t<decltype(d)>;
+        CAPTURE(spec);
+        hybrid::solve_options opt{.mode = hybrid::mode::all};
+        opt.action_priority = false;
+        const auto plain = run_spec<D>(in, spec, opt);
+        opt.action_priority = true;
+        const auto prioritised = run_spec<D>(in, spec, opt);
+        CHECK(prioritised.invalid.size() == plain.invalid.size()); // all=none: the plans the checks refute
+        CHECK(prioritised.plan_set() == plain.plan_set());
+        CHECK(prioritised.plans.size() == plain.plans.size());
+    };
+    for (const std::string spec : {"all=none", "all=int", "all=pre", "all=filt", "all=repl", "all=repl-inc"}) {
+        compare(legged::domain{}, legged_in, spec);
+        compare(manipulation::domain{}, manip_in, spec);
+    }
+}
+
 TEST_CASE("a check that throws stops the run with a check_error naming the check and its input") {
     toy::instance in{.cells = 3, .horizon = 5, .max_on = 3, .throw_at = 2};
     for (const char* strategy : {"pre", "int", "int-la", "filt", "repl", "repl-inc", "repl-batch"}) {

@@ -38,6 +38,13 @@ template <class P> template <class Q> void solver<P>::adopt_phases(const solver<
     std::copy(from.phase_.begin(), from.phase_.begin() + static_cast<std::ptrdiff_t>(n), phase_.begin());
 }
 
+template <class P> void solver<P>::raise_activity(var v, double a) {
+    assert(decision_level() == 0);
+    if (activity_[v] >= a) return;
+    activity_[v] = a;
+    if (order_.contains(v)) order_.increased(v, activity_);
+}
+
 template <class P> lit solver<P>::pick_branch() {
     while (!order_.empty()) {
         const var v = order_.pop(activity_);

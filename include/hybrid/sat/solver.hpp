@@ -82,6 +82,8 @@ public:
     /// clauses: a fresh solver of the same encoding then first tries the assignment
     /// `from` last had. Between solves (decide.hpp).
     template <class Q> void adopt_phases(const solver<Q>& from);
+    /// Raises v's activity to at least `a` (a prior for the decision order). Between solves.
+    void raise_activity(var v, double a);
 
     // --- read state after a solve (search.hpp, assumptions.hpp) --------------------------------
     lbool model_value(var v) const { return static_cast<std::size_t>(v) < model_.size() ? model_[v] : lbool::undef; }

@@ -266,6 +266,7 @@ private:
     void grow(int n) {
         for (int t = states_; t <= n; ++t) {
             encoder_->extend_to(*solver_, t);
+            if (t > 0 && opt_.action_priority) prioritise_actions(t - 1);
             add_state_constraints(*solver_, *encoder_, t, true);
             if constexpr (Interleaves) propagator_->add_state(*solver_, *encoder_, t);
         }
@@ -277,6 +278,15 @@ private:
             encoder_->add_goal(*solver_, n);
             goal_added_ = true;
         }
+    }
+
+    /// The action variables of step t go first in the decision order, earlier steps
+    /// first: an initial activity in (1e-3, 2e-3], above the seed's jitter (below
+    /// 1e-5) and below the first conflict's bump (1), so EVSIDS takes over wherever
+    /// conflicts point, and the seed still orders the actions of one step.
+    void prioritise_actions(int t) {
+        const double prior = 1e-3 * (1.0 + 1.0 / (1.0 + t));
+        for (std::int32_t a = 0; a < g_->num_actions; ++a) solver_->raise_activity(encoder_->action_var(t, a), prior);
     }
 
     /// Blocks p in a fresh solver.

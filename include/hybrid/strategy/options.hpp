@@ -52,6 +52,12 @@ struct solve_options {
     /// first tries the refuted candidate's assignment), not its clauses: the same
     /// plans; false starts each search cold, as a new planner call would.
     bool warm_restarts = true;
+    /// The SAT search decides the action variables first, earlier steps first, until
+    /// conflicts bump other variables above them (an initial activity; the chronological
+    /// order of planning-as-satisfiability heuristics): the same plans. Off by default:
+    /// measured on the benchmark domains it gains a little on ALL and loses on FIRST
+    /// (docs/results.md, "Action priority").
+    bool action_priority = false;
     /// Prune the state-space search by the domain's own admissible bound (a domain's
     /// `goal_bound`, model/domain.hpp) besides the generic one: the same plans.
     bool domain_bound = true;
