@@ -39,15 +39,17 @@ struct enumeration {
     std::vector<std::string> invalid; ///< plans the simulator rejects
 };
 
-/// Candidates with and without the reachability units (bounds: of the same ground problem).
+/// Candidates with and without the reachability units (bounds: of the same ground problem),
+/// with the product encoding from `product_from` literals on.
 template <class D>
 enumeration enumerate_candidates(const typename D::instance& in, int n,
-                                 const encode::reachability_units* bounds = nullptr) {
+                                 const encode::reachability_units* bounds = nullptr,
+                                 std::size_t product_from = encode::product_threshold) {
     auto g = model::lower<D>(in);
     enumeration out;
     {
         sat::solver<> s;
-        encode::encoder enc(g, bounds);
+        encode::encoder enc(g, bounds, product_from);
         enc.add_goal(s, n);
         std::vector<sat::var> actions;
         for (int t = 0; t < n; ++t)
@@ -56,12 +58,12 @@ enumeration enumerate_candidates(const typename D::instance& in, int n,
     }
     {
         sat::solver<> s;
-        encode::encoder enc(g, bounds);
+        encode::encoder enc(g, bounds, product_from);
         enc.add_goal(s, n);
         out.total_models = s.count_models({});
     }
     sat::solver<> s;
-    encode::encoder enc(g, bounds);
+    encode::encoder enc(g, bounds, product_from);
     enc.add_goal(s, n);
     while (s.solve() == sat::result::sat) {
         auto p = enc.extract([&](sat::var v) { return s.model_value(v) == sat::lbool::true_; }, n);
@@ -77,9 +79,12 @@ template <class D> void check_candidates(const typename D::instance& in, int n, 
     CHECK(model::count_plans(g, n) == reference);
     const encode::reachability_units units(g);
     std::vector<std::string> plans[2];
+    // The paper's encoding (no units, ladders), then the units with the product encoding
+    // on every at-most-one of four literals or more (the tiny instances have few values).
     for (int with_units = 0; with_units < 2; ++with_units) {
         CAPTURE(with_units);
-        auto e = enumerate_candidates<D>(in, n, with_units ? &units : nullptr);
+        auto e = enumerate_candidates<D>(in, n, with_units ? &units : nullptr,
+                                         with_units ? std::size_t{4} : encode::ladder_only);
         CHECK(e.models == reference);
         CHECK(e.total_models == reference); // a model is fixed by its actions
         CHECK(e.plans.size() == reference);
@@ -88,7 +93,7 @@ template <class D> void check_candidates(const typename D::instance& in, int n, 
         plans[with_units] = e.plans;
         std::sort(plans[with_units].begin(), plans[with_units].end());
     }
-    CHECK(plans[0] == plans[1]); // implied clauses: the same candidates
+    CHECK(plans[0] == plans[1]); // implied clauses, another exact encoding: the same candidates
 }
 
 /// Every fact the units rule out on S_t is false in S_t of every plan of makespan n,

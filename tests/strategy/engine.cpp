@@ -1,7 +1,8 @@
 // strategy/engine.hpp: Replan's and Filter's refutations are true, a throwing
 // check stops the run with a check_error naming it, FIRST gives one plan, ALL
 // respects max_plans, a timeout gives partial statistics, Pre refuses an input
-// space that is too large, warm restarts change no plan.
+// space that is too large, warm restarts, the action priority and the product
+// encoding change no plan.
 #include <catch2/catch.hpp>
 
 #include "legged/domain.hpp"
@@ -113,6 +114,28 @@ TEST_CASE("the action priority leaves the plans unchanged") {
     };
     for (const std::string spec : {"all=none", "all=int", "all=pre", "all=filt", "all=repl", "all=repl-inc"}) {
         compare(legged::domain{}, legged_in, spec);
+        compare(manipulation::domain{}, manip_in, spec);
+    }
+}
+
+TEST_CASE("the product encoding leaves the plans unchanged, with fewer variables") {
+    auto legged_in = legged::load_instance(instance_file("legged/ll-01.json"));
+    auto manip_in = manipulation::load_instance(instance_file("manipulation/rm-02.json"));
+    auto compare = [](const auto& d, const auto& in, const std::string& spec) {
+        using D = std::remove_cvref_t<decltype(d)>;
+        CAPTURE(spec);
+        hybrid::solve_options opt{.mode = hybrid::mode::all};
+        opt.product_encoding = false;
+        const auto ladder = run_spec<D>(in, spec, opt);
+        opt.product_encoding = true;
+        const auto product = run_spec<D>(in, spec, opt);
+        CHECK(product.invalid.empty());
+        CHECK(product.plan_set() == ladder.plan_set());
+        CHECK(product.plans.size() == ladder.plans.size());
+        CHECK(product.stats.variables < ladder.stats.variables);
+    };
+    for (const std::string spec : {"all=int", "all=pre", "all=repl"}) {
+        compare(legged::domain{}, legged_in, spec == "all=pre" ? "leg=pre,bal=int" : spec);
         compare(manipulation::domain{}, manip_in, spec);
     }
 }

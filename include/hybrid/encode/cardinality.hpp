@@ -6,6 +6,14 @@
 // full definition): s_i <-> x_0 ∨ … ∨ x_i. At-most-one adds s_{i-1} -> ¬x_i;
 // at-least-one is the unit s_{k-1}. 3k clauses and k auxiliaries instead of
 // k²/2 binary clauses; s_{k-1} doubles as the "some member is true" literal.
+//
+// The product encoding (Chen 2010), for long lists: the inputs on a grid of about
+// √k × √k, a row literal and a column literal each the "or" of its inputs, at most
+// one row (a ladder, which gives "some x") and at most one column (pairwise).
+// About 3√k auxiliaries and 2k + k/2 binary clauses; unit propagation still turns
+// every other input false once one is true, through its row or its column.
+#include <cmath>
+#include <cstddef>
 #include <initializer_list>
 #include <span>
 #include <vector>
@@ -37,6 +45,60 @@ template <clause_sink S> sat::lit ladder(S& s, std::span<const sat::lit> x, bool
         prev = cur;
     }
     return prev;
+}
+
+namespace detail {
+/// Defines a literal per group as the "or" of its members (a member itself when
+/// alone) and returns them, empty groups left out.
+template <clause_sink S> std::vector<sat::lit> or_per_group(S& s, const std::vector<std::vector<sat::lit>>& groups) {
+    std::vector<sat::lit> out, c;
+    for (const auto& g : groups) {
+        if (g.size() <= 1) {
+            if (!g.empty()) out.push_back(g[0]);
+            continue;
+        }
+        const sat::lit r = sat::lit::positive(s.new_var());
+        c.assign(1, ~r);
+        for (sat::lit l : g) {
+            clause(s, {~l, r}); // l -> r
+            c.push_back(l);     // r -> some l
+        }
+        s.add_clause(c);
+        out.push_back(r);
+    }
+    return out;
+}
+} // namespace detail
+
+/// At most one x true, by the product encoding; returns the "some x is true" literal
+/// (defined exactly). Fewer than four inputs go to the ladder.
+template <clause_sink S> sat::lit product(S& s, std::span<const sat::lit> x) {
+    const std::size_t k = x.size();
+    if (k < 4) return ladder(s, x, true);
+    const auto rows = static_cast<std::size_t>(std::ceil(std::sqrt(static_cast<double>(k))));
+    const std::size_t columns = (k + rows - 1) / rows;
+    std::vector<std::vector<sat::lit>> in_row(rows), in_column(columns);
+    for (std::size_t i = 0; i < k; ++i) {
+        in_row[i / columns].push_back(x[i]);
+        in_column[i % columns].push_back(x[i]);
+    }
+    const std::vector<sat::lit> r = detail::or_per_group(s, in_row), c = detail::or_per_group(s, in_column);
+    for (std::size_t i = 0; i < c.size(); ++i)
+        for (std::size_t j = i + 1; j < c.size(); ++j) clause(s, {~c[i], ~c[j]});
+    return ladder(s, r, true); // two inputs in one row differ in their columns
+}
+
+/// From this many inputs on, some_of's at-most-one takes the product encoding by
+/// default (measured on the benchmark domains: docs/results.md, "The product encoding").
+inline constexpr std::size_t product_threshold = 16;
+/// A product_from that keeps the ladder everywhere.
+inline constexpr std::size_t ladder_only = static_cast<std::size_t>(-1);
+
+/// The "some x is true" literal, defined exactly; with `at_most_one`, also forbids
+/// two true: the ladder, or the product encoding from `product_from` inputs on.
+template <clause_sink S>
+sat::lit some_of(S& s, std::span<const sat::lit> x, bool at_most_one, std::size_t product_from = product_threshold) {
+    return at_most_one && x.size() >= product_from ? product(s, x) : ladder(s, x, at_most_one);
 }
 
 /// The literal of a ∧ b ∧ … defined exactly (f <-> conjunction); `scratch`

@@ -1,7 +1,8 @@
 #pragma once
 // Lowering a ground problem and a makespan to clauses (Kautz & Selman's
 // planning as satisfiability, with explanatory frame axioms):
-//   state t    — the atoms of S_t, exactly-one per functional fluent (ladder),
+//   state t    — the atoms of S_t, exactly-one per functional fluent (a ladder,
+//                or the product encoding on many values: cardinality.hpp),
 //                the invariants;
 //   step t     — the actions of step t, their preconditions and step rules,
 //                effects into S_{t+1}, and the frame axioms derived from the
@@ -32,9 +33,12 @@ namespace hybrid::encode {
 
 class encoder {
 public:
-    /// `bounds`, when given, must be of g and outlive the encoder.
-    explicit encoder(const model::ground_problem& g, const reachability_units* bounds = nullptr)
-        : g_(&g), bounds_(bounds), makes_true_(g.num_atoms), makes_false_(g.num_atoms) {
+    /// `bounds`, when given, must be of g and outlive the encoder. An at-most-one over
+    /// `product_from` or more literals takes the product encoding, a shorter one the
+    /// ladder (cardinality.hpp; ladder_only: the ladder everywhere).
+    explicit encoder(const model::ground_problem& g, const reachability_units* bounds = nullptr,
+                     std::size_t product_from = product_threshold)
+        : g_(&g), bounds_(bounds), product_from_(product_from), makes_true_(g.num_atoms), makes_false_(g.num_atoms) {
         in_group_.assign(g.num_atoms, 0);
         for (const auto& grp : g.groups)
             for (int v = 0; v < grp.size; ++v) in_group_[grp.first + v] = 1;
@@ -153,7 +157,7 @@ private:
             for (const auto& grp : g_->groups) {
                 x.clear();
                 for (int v = 0; v < grp.size; ++v) x.push_back(sat::lit::positive(state_var(t, grp.first + v)));
-                clause(s, {ladder(s, x, true)});
+                clause(s, {some_of(s, x, true, product_from_)});
             }
         }
         for (const auto& c : g_->invariants) add_state_clause(s, t, c, sat::no_lit);
@@ -163,7 +167,7 @@ private:
         for (const auto& amo : g_->state_at_most_one) {
             x.clear();
             for (auto l : amo) x.push_back(state_lit(t, l));
-            ladder(s, x, true);
+            some_of(s, x, true, product_from_);
         }
     }
 
@@ -189,7 +193,7 @@ private:
             const auto& grp = g_->action_groups[k];
             c.clear();
             for (auto a : grp.actions) c.push_back(sat::lit::positive(action_var(t, a)));
-            some[k] = ladder(s, c, grp.at_most_one);
+            some[k] = some_of(s, c, grp.at_most_one, product_from_);
             if (grp.at_least_one) clause(s, {some[k]});
         }
         for (auto [a, b] : g_->exclusive_groups) clause(s, {~some[a], ~some[b]});
@@ -218,6 +222,7 @@ private:
 
     const model::ground_problem* g_;
     const reachability_units* bounds_;
+    std::size_t product_from_;
     std::vector<std::vector<std::int32_t>> makes_true_, makes_false_;
     std::vector<char> in_group_;
     std::vector<sat::var> state_base_, action_base_;

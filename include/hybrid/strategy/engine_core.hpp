@@ -94,7 +94,7 @@ public:
         } catch (const limit_reached&) {
             throw time_limit_error("the time limit ran out while Pre's checks were precomputed for the formula");
         }
-        encode::encoder enc(*g_, bounds());
+        encode::encoder enc(*g_, bounds(), product_from());
         for (int t = 0; t <= n; ++t) {
             enc.extend_to(buf, t);
             add_state_constraints(buf, enc, t, false);
@@ -236,7 +236,7 @@ private:
             propagator_ = std::make_unique<model_hook>(model_hook{on_model, this});
         }
         solver_ = std::make_unique<solver_type>(*propagator_, opt_.sat);
-        encoder_ = std::make_unique<encode::encoder>(*g_, bounds());
+        encoder_ = std::make_unique<encode::encoder>(*g_, bounds(), product_from());
         nogoods_.mark_applied();
         states_ = 0;
         goal_added_ = false;
@@ -255,6 +255,8 @@ private:
         build(n);
         if (opt_.warm_restarts) solver_->adopt_phases(*old);
     }
+
+    std::size_t product_from() const { return opt_.product_encoding ? encode::product_threshold : encode::ladder_only; }
 
     /// The reachability units of the ground problem, computed once (none when the options say so).
     const encode::reachability_units* bounds() {

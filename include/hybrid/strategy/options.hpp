@@ -52,6 +52,10 @@ struct solve_options {
     /// first tries the refuted candidate's assignment), not its clauses: the same
     /// plans; false starts each search cold, as a new planner call would.
     bool warm_restarts = true;
+    /// The SAT encoding's at-most-one over many literals (a functional fluent's values,
+    /// an action group) by the product encoding, not the ladder (encode/cardinality.hpp):
+    /// the same plans, fewer variables; false gives the ladder everywhere.
+    bool product_encoding = true;
     /// The SAT search decides the action variables first, earlier steps first, until
     /// conflicts bump other variables above them (an initial activity; the chronological
     /// order of planning-as-satisfiability heuristics): the same plans. Off by default:
