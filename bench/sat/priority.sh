@@ -4,11 +4,5 @@
 set -euo pipefail
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)
 examples=${1:-$root/examples}
-seeds=${2:-5}
-timeout=${3:-30}
-out=$(mktemp -d)
-trap 'rm -rf "$out"' EXIT
-g++ -std=c++20 -O2 -DNDEBUG -I"$root/include" -I"$root/examples" -I"$root/bench" -I/usr/include/eigen3 \
-  "$root/bench/sat/priority_bench.cpp" -o "$out/priority_bench"
-"$out/priority_bench" "$seeds" "$timeout" "$examples"/legged/instances/ll-*.json \
-  "$examples"/manipulation/instances/rm-*.json
+"$root/bench/common/off_on.sh" "$root/bench/sat/priority_bench.cpp" "${2:-5}" "${3:-30}" \
+  "$examples"/legged/instances/ll-*.json "$examples"/manipulation/instances/rm-*.json

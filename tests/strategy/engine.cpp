@@ -73,70 +73,61 @@ TEST_CASE("Replan and Filter: each refutation is violated by its candidate") {
     CHECK(check_refutations<legged::domain>(legged_in, "leg=filt,bal=repl-inc") > 0);
 }
 
+/// Runs `spec` on `in` (ALL) with an option off, then on (set(options, on)): the same
+/// plans, each found once and as valid as before; returns both runs for further checks.
+template <class D, class Set>
+std::pair<test_support::run_result, test_support::run_result>
+off_and_on(const typename D::instance& in, const std::string& spec, Set set, hybrid::solve_options opt = {}) {
+    CAPTURE(spec);
+    opt.mode = hybrid::mode::all;
+    set(opt, false);
+    auto off = run_spec<D>(in, spec, opt);
+    set(opt, true);
+    auto on = run_spec<D>(in, spec, opt);
+    CHECK(on.invalid.size() == off.invalid.size()); // all=none: the plans the checks refute
+    CHECK(on.plan_set() == off.plan_set());
+    CHECK(on.plans.size() == off.plans.size());
+    return {std::move(off), std::move(on)};
+}
+
 TEST_CASE("warm restarts leave Replan's plans unchanged") {
     auto legged_in = legged::load_instance(reference_file("tiny/tl-02.json"));
     auto manip_in = manipulation::load_instance(reference_file("tiny/tm-01.json"));
-    auto compare = [](const auto& d, const auto& in, const std::string& spec) {
-        using D = std::remove_cvref_t<decltype(d)>;
-        CAPTURE(spec);
-        hybrid::solve_options opt{.mode = hybrid::mode::all};
-        opt.batch = 2; // so that the tiny instances restart in batch mode too
-        opt.warm_restarts = false;
-        const auto cold = run_spec<D>(in, spec, opt);
-        opt.warm_restarts = true;
-        const auto warm = run_spec<D>(in, spec, opt);
-        CHECK(warm.stats.restarts > 0);
-        CHECK(warm.invalid.empty());
-        CHECK(warm.plan_set() == cold.plan_set());
-        CHECK(warm.plans.size() == cold.plans.size());
+    const auto warm = [](hybrid::solve_options& opt, bool on) { opt.warm_restarts = on; };
+    hybrid::solve_options opt;
+    opt.batch = 2; // so that the tiny instances restart in batch mode too
+    const auto restarted_validly = [](const auto& runs) {
+        CHECK(runs.second.stats.restarts > 0);
+        CHECK(runs.second.invalid.empty());
     };
     for (const std::string spec : {"all=repl", "all=repl-batch"}) {
-        compare(legged::domain{}, legged_in, spec);
-        compare(manipulation::domain{}, manip_in, spec);
+        restarted_validly(off_and_on<legged::domain>(legged_in, spec, warm, opt));
+        restarted_validly(off_and_on<manipulation::domain>(manip_in, spec, warm, opt));
     }
-    compare(legged::domain{}, legged_in, "leg=pre,bal=repl");
+    restarted_validly(off_and_on<legged::domain>(legged_in, "leg=pre,bal=repl", warm, opt));
 }
 
 TEST_CASE("the action priority leaves the plans unchanged") {
     auto legged_in = legged::load_instance(reference_file("tiny/tl-02.json"));
     auto manip_in = manipulation::load_instance(reference_file("tiny/tm-01.json"));
-    auto compare = [](const auto& d, const auto& in, const std::string& spec) {
-        using D = std::remove_cvref_t<decltype(d)>;
-        CAPTURE(spec);
-        hybrid::solve_options opt{.mode = hybrid::mode::all};
-        opt.action_priority = false;
-        const auto plain = run_spec<D>(in, spec, opt);
-        opt.action_priority = true;
-        const auto prioritised = run_spec<D>(in, spec, opt);
-        CHECK(prioritised.invalid.size() == plain.invalid.size()); // all=none: the plans the checks refute
-        CHECK(prioritised.plan_set() == plain.plan_set());
-        CHECK(prioritised.plans.size() == plain.plans.size());
-    };
+    const auto priority = [](hybrid::solve_options& opt, bool on) { opt.action_priority = on; };
     for (const std::string spec : {"all=none", "all=int", "all=pre", "all=filt", "all=repl", "all=repl-inc"}) {
-        compare(legged::domain{}, legged_in, spec);
-        compare(manipulation::domain{}, manip_in, spec);
+        off_and_on<legged::domain>(legged_in, spec, priority);
+        off_and_on<manipulation::domain>(manip_in, spec, priority);
     }
 }
 
 TEST_CASE("the product encoding leaves the plans unchanged, with fewer variables") {
     auto legged_in = legged::load_instance(instance_file("legged/ll-01.json"));
     auto manip_in = manipulation::load_instance(instance_file("manipulation/rm-02.json"));
-    auto compare = [](const auto& d, const auto& in, const std::string& spec) {
-        using D = std::remove_cvref_t<decltype(d)>;
-        CAPTURE(spec);
-        hybrid::solve_options opt{.mode = hybrid::mode::all};
-        opt.product_encoding = false;
-        const auto ladder = run_spec<D>(in, spec, opt);
-        opt.product_encoding = true;
-        const auto product = run_spec<D>(in, spec, opt);
-        CHECK(product.invalid.empty());
-        CHECK(product.plan_set() == ladder.plan_set());
-        CHECK(product.plans.size() == ladder.plans.size());
-        CHECK(product.stats.variables < ladder.stats.variables);
+    const auto product = [](hybrid::solve_options& opt, bool on) { opt.product_encoding = on; };
+    const auto smaller_and_valid = [](const auto& runs) {
+        CHECK(runs.second.invalid.empty());
+        CHECK(runs.second.stats.variables < runs.first.stats.variables);
     };
     for (const std::string spec : {"all=int", "all=pre", "all=repl"}) {
-        compare(legged::domain{}, legged_in, spec == "all=pre" ? "leg=pre,bal=int" : spec);
-        compare(manipulation::domain{}, manip_in, spec);
+        smaller_and_valid(off_and_on<legged::domain>(legged_in, spec == "all=pre" ? "leg=pre,bal=int" : spec, product));
+        smaller_and_valid(off_and_on<manipulation::domain>(manip_in, spec, product));
     }
 }
 
