@@ -39,7 +39,7 @@ int main(int argc, char** argv) {
     using namespace hybrid;
     using legged::balance;
     using legged::leg_reach;
-    std::printf("instance config        mode  seed  plans    off_s     on_s  off_confl  on_confl   (*: timed out)\n");
+    bench::print_off_on_header();
     for (const std::filesystem::path file : args.files) {
         const std::string name = file.stem().string();
         const auto in = legged::load_instance(file.string());

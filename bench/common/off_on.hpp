@@ -66,13 +66,18 @@ private:
     std::map<std::string, means> means_;
 };
 
+/// The column heads of compare_off_on's lines.
+inline void print_off_on_header() {
+    std::printf("instance config        mode  seed  plans    off_s     on_s  off_confl  on_confl   (*: timed out)\n");
+}
+
 /// Runs planner P on `in` once per seed with a setting off, then on (set(options, on)),
 /// and prints one line per seed:
 ///   instance config mode seed plans off_s on_s off_conflicts on_conflicts
 /// (a * after a time: timed out). The setting must not change the plans: on ALL the
 /// plan sets are compared (the counts alone at the cap), and a disagreement prints
-/// MISMATCH and returns false. The
-/// environment variable `only`, when set, names the "config mode" keys to run.
+/// MISMATCH and returns false. The environment variable `only`, when set, names the
+/// "config mode" keys to run.
 template <class P, class Set>
 bool compare_off_on(const typename P::instance_type& in, const std::string& name, const std::string& config,
                     hybrid::mode mode, const off_on_arguments& args, off_on_summary& summary, const char* only,

@@ -29,13 +29,11 @@ bench::off_on_summary summary;
 
 template <class P>
 void compare(const typename P::instance_type& in, const std::string& name, const char* config,
-             const bench::off_on_arguments& args, bool first_too = true) {
+             const bench::off_on_arguments& args) {
     const auto priority = [](hybrid::solve_options& opt, bool on) { opt.action_priority = on; };
-    for (hybrid::mode mode : {hybrid::mode::first, hybrid::mode::all}) {
-        if (mode == hybrid::mode::first && !first_too) continue;
+    for (hybrid::mode mode : {hybrid::mode::first, hybrid::mode::all})
         if (!bench::compare_off_on<P>(in, name, config, mode, args, summary, "PRIORITY_BENCH_ONLY", priority))
             status = 1;
-    }
 }
 
 } // namespace
@@ -43,7 +41,7 @@ void compare(const typename P::instance_type& in, const std::string& name, const
 int main(int argc, char** argv) {
     const auto args = bench::parse_off_on(argc, argv, "priority_bench");
     using namespace hybrid;
-    std::printf("instance config        mode  seed  plans    off_s     on_s  off_confl  on_confl   (*: timed out)\n");
+    bench::print_off_on_header();
     for (const std::filesystem::path file : args.files) {
         const std::string name = file.stem().string();
         if (name.rfind("ll-", 0) == 0) {
