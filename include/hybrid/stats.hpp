@@ -13,6 +13,7 @@ struct check_statistics {
     std::uint64_t cache_hits = 0;
     double seconds = 0;        ///< time inside the check, precomputation included
     std::uint64_t nogoods = 0; ///< clauses this check added (Interleaved, Replan)
+    std::uint64_t lifted = 0;  ///< Interleaved: copies of its nogoods in the other states
 };
 
 struct statistics {

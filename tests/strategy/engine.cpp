@@ -107,6 +107,28 @@ TEST_CASE("warm restarts leave Replan's plans unchanged") {
     restarted_validly(off_and_on<legged::domain>(legged_in, "leg=pre,bal=repl", warm, opt));
 }
 
+TEST_CASE("lifted nogoods leave Interleaved's plans unchanged, one copy per other state") {
+    auto legged_in = legged::load_instance(instance_file("legged/ll-01.json"));
+    auto manip_in = manipulation::load_instance(reference_file("tiny/tm-01.json"));
+    const auto lift = [](hybrid::solve_options& opt, bool on) { opt.lift_nogoods = on; };
+    // With a fixed makespan n, every nogood of the search is copied to the n other states.
+    const auto copied_to_every_state = [](const auto& runs) {
+        const auto& [off, on] = runs;
+        std::uint64_t nogoods = 0;
+        for (const auto& c : off.stats.checks) CHECK(c.lifted == 0);
+        for (const auto& c : on.stats.checks) {
+            if (!c.strategy.starts_with("int")) continue; // Replan's nogoods are in every state already
+            CHECK(c.lifted == c.nogoods * static_cast<std::uint64_t>(on.stats.horizon));
+            nogoods += c.nogoods;
+        }
+        CHECK(nogoods > 0);
+    };
+    for (const std::string spec : {"all=int", "all=int-la", "leg=pre,bal=int", "leg=int,bal=repl"})
+        copied_to_every_state(off_and_on<legged::domain>(legged_in, spec, lift));
+    for (const std::string spec : {"all=int", "all=int-la", "rob=int,pay=filt"})
+        copied_to_every_state(off_and_on<manipulation::domain>(manip_in, spec, lift));
+}
+
 TEST_CASE("the action priority leaves the plans unchanged") {
     auto legged_in = legged::load_instance(reference_file("tiny/tl-02.json"));
     auto manip_in = manipulation::load_instance(reference_file("tiny/tm-01.json"));

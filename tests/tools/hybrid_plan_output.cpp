@@ -51,7 +51,7 @@ TEST_CASE("hybrid-plan prints one JSON object with every statistics field", "[to
     CHECK(j.at("checks").at("leg").at("strategy") == "pre");
     CHECK(j.at("checks").at("bal").at("strategy") == "int");
     for (const auto& [name, c] : j.at("checks").items())
-        for (const char* field : {"count", "cache_hits", "time", "nogoods"}) CHECK(c.at(field).is_number());
+        for (const char* field : {"count", "cache_hits", "time", "nogoods", "lifted"}) CHECK(c.at(field).is_number());
     CHECK(j.at("checks").at("leg").at("count") == 10000); // Pre computes every (leg cell, CM cell) once
     for (const char* field : {"solves", "restarts", "decisions", "conflicts", "propagations", "variables", "clauses",
                               "encode_time", "precompute_time"})

@@ -229,8 +229,8 @@ private:
             interleaved_.assign(g_->check_names.size(), 0);
             lookahead_.assign(g_->check_names.size(), 0);
             hooks_.interleave(hooks_.policies, *this);
-            propagator_ =
-                std::make_unique<check_propagator<D>>(*g_, cache_, interleaved_, lookahead_, opt_.check_explanations);
+            propagator_ = std::make_unique<check_propagator<D>>(*g_, cache_, interleaved_, lookahead_,
+                                                                opt_.check_explanations, opt_.lift_nogoods);
             propagator_->on_total_assignment(on_model, this);
         } else {
             propagator_ = std::make_unique<model_hook>(model_hook{on_model, this});
@@ -440,8 +440,10 @@ private:
         }
         if constexpr (Interleaves)
             if (propagator_)
-                for (std::size_t k = 0; k < stats_.checks.size(); ++k)
+                for (std::size_t k = 0; k < stats_.checks.size(); ++k) {
                     stats_.checks[k].nogoods += propagator_->nogoods(k);
+                    stats_.checks[k].lifted += propagator_->lifted(k);
+                }
         out.stats = std::move(stats_);
     }
 

@@ -11,6 +11,7 @@
 // input by propagation. Total assignments are vetted too, and then handed to
 // the engine (on_total_assignment), which enumerates plans inside one search
 // instead of restarting it after each one.
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -25,11 +26,12 @@ namespace hybrid::strategy {
 
 template <class D> class check_propagator {
 public:
-    /// `explain`: widen the nogoods of the checks that have an `explain` hook.
+    /// `explain`: widen the nogoods of the checks that have an `explain` hook;
+    /// `lift`: add each nogood in every state, not only in the one that failed.
     check_propagator(const model::ground_problem& g, check_cache<D>& cache, std::vector<char> interleaved,
-                     std::vector<char> lookahead, bool explain = true)
+                     std::vector<char> lookahead, bool explain = true, bool lift = false)
         : g_(&g), cache_(&cache), interleaved_(std::move(interleaved)), lookahead_(std::move(lookahead)),
-          explain_(g.check_names.size(), 0) {
+          explain_(g.check_names.size(), 0), lift_(lift) {
         for (std::int32_t c = 0; c < static_cast<std::int32_t>(g.checks.size()); ++c)
             if (explain && cache.explains(c)) explain_[g.checks[c].kind] = 1;
     }
@@ -58,6 +60,7 @@ public:
             }
         }
         encoder_ = &enc;
+        states_ = std::max(states_, t + 1);
     }
 
     // --- the propagator callbacks (sat/propagator.hpp) ---
@@ -103,6 +106,9 @@ public:
         on_total_ = f;
         on_total_self_ = self;
     }
+
+    /// Nogoods of check kind k copied to states other than the failing one (lifting).
+    std::uint64_t lifted(std::size_t k) const { return k < lifted_.size() ? lifted_[k] : 0; }
 
     /// Nogoods added for check kind k.
     std::uint64_t nogoods(std::size_t k) const { return k < nogoods_.size() ? nogoods_[k] : 0; }
@@ -188,11 +194,14 @@ private:
                 else
                     vals_[i] = 0; // irrelevant: its canonical value
             }
+        // The nogood over one state, as model literals in lits_: the negated guards, then
+        // every relevant input but the unknown one as "not its value".
         auto nogood_prefix = [&] {
-            clause_.clear();
-            for (auto g : gc.guards) clause_.push_back(~encoder_->state_lit(sl.state, g));
+            lits_.clear();
+            for (auto g : gc.guards) lits_.push_back(!g);
             for (int i = 0; i < m; ++i)
-                if (i != last && gc.relevant(i, vals_)) clause_.push_back(~input_lit(sl, i, vals_[i]));
+                if (i != last && gc.relevant(i, vals_))
+                    lits_.push_back(detail::input_literal(gc.inputs[i], vals_[i], false));
         };
         // The explained nogood of the complete (failing) vals_: the inputs the
         // explanation drops leave it, the others enter as their values (a
@@ -202,17 +211,17 @@ private:
         auto explained_nogood = [&] {
             const auto no_disjunctions = [](model::literal) { return false; }; // never asked: disjunctions off
             explanation_clause(gc, cache_->explanation(sl.check, vals_), vals_, no_disjunctions, lits_, false);
-            clause_.clear();
-            for (auto l : lits_) clause_.push_back(encoder_->state_lit(sl.state, l));
         };
-        if (last < 0) {
-            if (cache_->feasible(sl.check, vals_)) return false;
+        auto nogood = [&] {
             if (explain_[gc.kind])
                 explained_nogood();
             else
                 nogood_prefix();
-            s.add_clause_during_search(clause_);
-            ++nogoods_[gc.kind];
+        };
+        if (last < 0) {
+            if (cache_->feasible(sl.check, vals_)) return false;
+            nogood();
+            add_nogood(s, sl);
             return true;
         }
         for (int v = 0; v < gc.inputs[last].domain(); ++v) {
@@ -221,20 +230,40 @@ private:
             vals_[last] = v;
             bool ok = cache_->feasible(sl.check, vals_);
             if (!ok) { // with the tried value: it decides which inputs matter
-                if (explain_[gc.kind])
-                    explained_nogood();
-                else {
-                    nogood_prefix();
-                    clause_.push_back(~option);
-                }
+                nogood();
+                if (!explain_[gc.kind]) lits_.push_back(detail::input_literal(gc.inputs[last], v, false));
             }
             vals_[last] = -1;
             if (ok) continue;
-            s.add_clause_during_search(clause_);
-            ++nogoods_[gc.kind];
+            add_nogood(s, sl);
             if (s.value(option) == sat::lbool::true_ || falsified(s)) return true;
         }
         return false;
+    }
+
+    /// Adds the nogood lits_ over the slot's state (clause_ keeps it, for falsified()),
+    /// and, when lifting, over every other state that has the same ground check: the
+    /// check is a function of its input alone, so the input fails in every state.
+    /// Requires: lits_ is a nogood of ground check sl.check, over model literals.
+    /// The slot's own nogood goes first: the solver resolves its conflict before it
+    /// integrates the copies, so they enter after the backjump.
+    template <class Solver> void add_nogood(Solver& s, const slot& sl) {
+        const auto kind = g_->checks[sl.check].kind;
+        ++nogoods_[kind];
+        to_state(sl.state, clause_);
+        s.add_clause_during_search(clause_);
+        if (!lift_) return;
+        for (int t = 0; t < states_; ++t)
+            if (t != sl.state) {
+                to_state(t, lifted_clause_);
+                s.add_clause_during_search(lifted_clause_);
+                ++lifted_[kind];
+            }
+    }
+
+    void to_state(int t, std::vector<sat::lit>& out) const {
+        out.clear();
+        for (auto l : lits_) out.push_back(encoder_->state_lit(t, l));
     }
 
     /// Whether every literal of clause_ is false: a conflict.
@@ -249,15 +278,18 @@ private:
     const encode::encoder* encoder_ = nullptr;
     std::vector<char> interleaved_, lookahead_;
     std::vector<char> explain_; // per check kind
+    bool lift_ = false;
+    int states_ = 0; // states added so far: 0..states_-1
     std::vector<slot> slots_;
     std::vector<int> values_;
     std::vector<std::vector<watcher>> watchers_;
     std::vector<trail_entry> trail_;
     std::vector<std::int32_t> queue_;
-    std::vector<sat::lit> clause_;
+    std::vector<sat::lit> clause_, lifted_clause_;
     std::vector<model::literal> lits_;
     std::vector<int> vals_;
     std::vector<std::uint64_t> nogoods_ = std::vector<std::uint64_t>(interleaved_.size(), 0);
+    std::vector<std::uint64_t> lifted_ = std::vector<std::uint64_t>(interleaved_.size(), 0); // copies, per kind
     bool (*on_total_)(void*) = nullptr; // a plain call, no std::function on every model
     void* on_total_self_ = nullptr;
 };

@@ -48,6 +48,9 @@ struct solve_options {
     /// hook of model/check.hpp) in Interleaved and Replan: the same plans; false
     /// gives one nogood per failing input.
     bool check_explanations = true;
+    /// Interleaved adds each check's nogood in every state, not only in the one whose
+    /// input failed (a check is a function of its input alone): the same plans.
+    bool lift_nogoods = true;
     /// A Replan restart's fresh solver takes the old one's saved phases (so it
     /// first tries the refuted candidate's assignment), not its clauses: the same
     /// plans; false starts each search cold, as a new planner call would.
