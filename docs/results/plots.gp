@@ -1,14 +1,15 @@
 set terminal pngcairo size 900,560 noenhanced
 set output "legged-time-all.png.tmp"
 set datafile missing '-'
-set title "legged: time to the end of ALL"
+set title "legged: time to the end of ALL (times under 1 ms drawn at 1 ms; open circles: runs a limit stopped, at the time reached)"
 set logscale y
+set yrange [0.0005:*]
 set ylabel 'seconds (log)'
 set xlabel 'instance'
 set key outside right
 set offsets 0.3, 0.3, 0, 0
 set grid ytics
-plot for [k=2:10] "legged-time-all.dat" using 0:k:xtic(1) with linespoints title columnheader(k)
+plot "legged-time-all.dat" using 0:2:xtic(1) with linespoints lc rgb '#1f77b4' pt 5 title "FILT", '' using 0:3 with points lc rgb '#1f77b4' pt 6 ps 2.2 lw 2 notitle, "legged-time-all.dat" using 0:4 with linespoints lc rgb '#d62728' pt 7 title "REPL", '' using 0:5 with points lc rgb '#d62728' pt 6 ps 2.2 lw 2 notitle, "legged-time-all.dat" using 0:6 with linespoints lc rgb '#2ca02c' pt 9 title "INT", '' using 0:7 with points lc rgb '#2ca02c' pt 6 ps 2.2 lw 2 notitle, "legged-time-all.dat" using 0:8 with linespoints lc rgb '#ff7f0e' pt 11 title "PRE+FILT", '' using 0:9 with points lc rgb '#ff7f0e' pt 6 ps 2.2 lw 2 notitle, "legged-time-all.dat" using 0:10 with linespoints lc rgb '#9467bd' pt 13 title "PRE+REPL", '' using 0:11 with points lc rgb '#9467bd' pt 6 ps 2.2 lw 2 notitle, "legged-time-all.dat" using 0:12 with linespoints lc rgb '#8c564b' pt 15 title "PRE+INT", '' using 0:13 with points lc rgb '#8c564b' pt 6 ps 2.2 lw 2 notitle, "legged-time-all.dat" using 0:14 with linespoints lc rgb '#e377c2' pt 4 title "REPL-INC", '' using 0:15 with points lc rgb '#e377c2' pt 6 ps 2.2 lw 2 notitle, "legged-time-all.dat" using 0:16 with linespoints lc rgb '#17becf' pt 8 title "REPL-BATCH", '' using 0:17 with points lc rgb '#17becf' pt 6 ps 2.2 lw 2 notitle, "legged-time-all.dat" using 0:18 with linespoints lc rgb '#7f7f7f' pt 10 title "INT-LA", '' using 0:19 with points lc rgb '#7f7f7f' pt 6 ps 2.2 lw 2 notitle, "legged-time-all.dat" using 0:20 with linespoints lc rgb '#bcbd22' pt 12 title "INT/states", '' using 0:21 with points lc rgb '#bcbd22' pt 6 ps 2.2 lw 2 notitle, "legged-time-all.dat" using 0:22 with linespoints lc rgb '#000000' pt 14 title "PRE+INT/states", '' using 0:23 with points lc rgb '#000000' pt 6 ps 2.2 lw 2 notitle, NaN with points lc rgb 'black' pt 6 ps 2.2 title 'stopped by a limit'
 set terminal svg size 900,560 noenhanced
 set output "legged-time-all.svg.tmp"
 replot
@@ -16,17 +17,17 @@ unset output
 reset
 set terminal pngcairo size 900,560 noenhanced
 set output "legged-cactus.png.tmp"
-set title "legged: instances whose ALL run finished, by time"
+set title "legged: instances whose ALL run finished, by time (times under 1 ms drawn at 1 ms)"
 set datafile missing '-'
 set logscale y
+set yrange [0.0005:*]
 set ylabel 'seconds (log)'
 set xlabel 'instances solved'
 set key outside right
 set xtics 1
 set xrange [0:6]
 set grid
-names = "FILT REPL INT PRE+FILT PRE+REPL PRE+INT REPL-INC REPL-BATCH INT-LA"
-plot for [k=0:8] "legged-cactus.dat" index k using 1:2 with linespoints title word(names, k+1)
+plot "legged-cactus.dat" index 0 using 1:2 with linespoints lc rgb '#1f77b4' pt 5 title "FILT", "legged-cactus.dat" index 1 using 1:2 with linespoints lc rgb '#d62728' pt 7 title "REPL", "legged-cactus.dat" index 2 using 1:2 with linespoints lc rgb '#2ca02c' pt 9 title "INT", "legged-cactus.dat" index 3 using 1:2 with linespoints lc rgb '#ff7f0e' pt 11 title "PRE+FILT", "legged-cactus.dat" index 4 using 1:2 with linespoints lc rgb '#9467bd' pt 13 title "PRE+REPL", "legged-cactus.dat" index 5 using 1:2 with linespoints lc rgb '#8c564b' pt 15 title "PRE+INT", "legged-cactus.dat" index 6 using 1:2 with linespoints lc rgb '#e377c2' pt 4 title "REPL-INC", "legged-cactus.dat" index 7 using 1:2 with linespoints lc rgb '#17becf' pt 8 title "REPL-BATCH", "legged-cactus.dat" index 8 using 1:2 with linespoints lc rgb '#7f7f7f' pt 10 title "INT-LA", "legged-cactus.dat" index 9 using 1:2 with linespoints lc rgb '#bcbd22' pt 12 title "INT/states", "legged-cactus.dat" index 10 using 1:2 with linespoints lc rgb '#000000' pt 14 title "PRE+INT/states"
 set terminal svg size 900,560 noenhanced
 set output "legged-cactus.svg.tmp"
 replot
@@ -35,11 +36,12 @@ reset
 set terminal pngcairo size 900,560 noenhanced
 set output "legged-check-effort.png.tmp"
 set datafile missing '-'
-set title "legged: low-level checks computed (mean per instance)"
+set title "legged: low-level checks computed (mean per instance; 0 drawn as 1)"
 set style data histograms
 set style histogram clustered gap 1
 set style fill solid 0.8 border -1
 set logscale y
+set yrange [0.5:*]
 set ylabel 'checks (log)'
 set xtics rotate by -30
 set key top left
@@ -53,14 +55,15 @@ reset
 set terminal pngcairo size 900,560 noenhanced
 set output "manipulation-time-all.png.tmp"
 set datafile missing '-'
-set title "manipulation: time to the end of ALL"
+set title "manipulation: time to the end of ALL (times under 1 ms drawn at 1 ms; open circles: runs a limit stopped, at the time reached)"
 set logscale y
+set yrange [0.0005:*]
 set ylabel 'seconds (log)'
 set xlabel 'instance'
 set key outside right
 set offsets 0.3, 0.3, 0, 0
 set grid ytics
-plot for [k=2:8] "manipulation-time-all.dat" using 0:k:xtic(1) with linespoints title columnheader(k)
+plot "manipulation-time-all.dat" using 0:2:xtic(1) with linespoints lc rgb '#1f77b4' pt 5 title "FILT", '' using 0:3 with points lc rgb '#1f77b4' pt 6 ps 2.2 lw 2 notitle, "manipulation-time-all.dat" using 0:4 with linespoints lc rgb '#d62728' pt 7 title "REPL", '' using 0:5 with points lc rgb '#d62728' pt 6 ps 2.2 lw 2 notitle, "manipulation-time-all.dat" using 0:6 with linespoints lc rgb '#2ca02c' pt 9 title "PRE", '' using 0:7 with points lc rgb '#2ca02c' pt 6 ps 2.2 lw 2 notitle, "manipulation-time-all.dat" using 0:8 with linespoints lc rgb '#ff7f0e' pt 11 title "INT", '' using 0:9 with points lc rgb '#ff7f0e' pt 6 ps 2.2 lw 2 notitle, "manipulation-time-all.dat" using 0:10 with linespoints lc rgb '#9467bd' pt 13 title "REPL-INC", '' using 0:11 with points lc rgb '#9467bd' pt 6 ps 2.2 lw 2 notitle, "manipulation-time-all.dat" using 0:12 with linespoints lc rgb '#8c564b' pt 15 title "REPL-BATCH", '' using 0:13 with points lc rgb '#8c564b' pt 6 ps 2.2 lw 2 notitle, "manipulation-time-all.dat" using 0:14 with linespoints lc rgb '#e377c2' pt 4 title "INT-LA", '' using 0:15 with points lc rgb '#e377c2' pt 6 ps 2.2 lw 2 notitle, "manipulation-time-all.dat" using 0:16 with linespoints lc rgb '#17becf' pt 8 title "PRE/states", '' using 0:17 with points lc rgb '#17becf' pt 6 ps 2.2 lw 2 notitle, "manipulation-time-all.dat" using 0:18 with linespoints lc rgb '#7f7f7f' pt 10 title "INT/states", '' using 0:19 with points lc rgb '#7f7f7f' pt 6 ps 2.2 lw 2 notitle, NaN with points lc rgb 'black' pt 6 ps 2.2 title 'stopped by a limit'
 set terminal svg size 900,560 noenhanced
 set output "manipulation-time-all.svg.tmp"
 replot
@@ -68,17 +71,17 @@ unset output
 reset
 set terminal pngcairo size 900,560 noenhanced
 set output "manipulation-cactus.png.tmp"
-set title "manipulation: instances whose ALL run finished, by time"
+set title "manipulation: instances whose ALL run finished, by time (times under 1 ms drawn at 1 ms)"
 set datafile missing '-'
 set logscale y
+set yrange [0.0005:*]
 set ylabel 'seconds (log)'
 set xlabel 'instances solved'
 set key outside right
 set xtics 1
 set xrange [0:5]
 set grid
-names = "FILT REPL PRE INT REPL-INC REPL-BATCH INT-LA"
-plot for [k=0:6] "manipulation-cactus.dat" index k using 1:2 with linespoints title word(names, k+1)
+plot "manipulation-cactus.dat" index 0 using 1:2 with linespoints lc rgb '#1f77b4' pt 5 title "FILT", "manipulation-cactus.dat" index 1 using 1:2 with linespoints lc rgb '#d62728' pt 7 title "REPL", "manipulation-cactus.dat" index 2 using 1:2 with linespoints lc rgb '#2ca02c' pt 9 title "PRE", "manipulation-cactus.dat" index 3 using 1:2 with linespoints lc rgb '#ff7f0e' pt 11 title "INT", "manipulation-cactus.dat" index 4 using 1:2 with linespoints lc rgb '#9467bd' pt 13 title "REPL-INC", "manipulation-cactus.dat" index 5 using 1:2 with linespoints lc rgb '#8c564b' pt 15 title "REPL-BATCH", "manipulation-cactus.dat" index 6 using 1:2 with linespoints lc rgb '#e377c2' pt 4 title "INT-LA", "manipulation-cactus.dat" index 7 using 1:2 with linespoints lc rgb '#17becf' pt 8 title "PRE/states", "manipulation-cactus.dat" index 8 using 1:2 with linespoints lc rgb '#7f7f7f' pt 10 title "INT/states"
 set terminal svg size 900,560 noenhanced
 set output "manipulation-cactus.svg.tmp"
 replot
@@ -87,11 +90,12 @@ reset
 set terminal pngcairo size 900,560 noenhanced
 set output "manipulation-check-effort.png.tmp"
 set datafile missing '-'
-set title "manipulation: low-level checks computed (mean per instance)"
+set title "manipulation: low-level checks computed (mean per instance; 0 drawn as 1)"
 set style data histograms
 set style histogram clustered gap 1
 set style fill solid 0.8 border -1
 set logscale y
+set yrange [0.5:*]
 set ylabel 'checks (log)'
 set xtics rotate by -30
 set key top left
