@@ -127,6 +127,12 @@ TEST_CASE("lifted nogoods leave Interleaved's plans unchanged, one copy per othe
         copied_to_every_state(off_and_on<legged::domain>(legged_in, spec, lift));
     for (const std::string spec : {"all=int", "all=int-la", "rob=int,pay=filt"})
         copied_to_every_state(off_and_on<manipulation::domain>(manip_in, spec, lift));
+    // The incremental horizon: a copy reaches the states encoded so far.
+    hybrid::solve_options incremental;
+    incremental.incremental_max = legged_in.horizon + 1;
+    const auto [off, on] = off_and_on<legged::domain>(legged_in, "all=int", lift, incremental);
+    CHECK(on.stats.horizon == legged_in.horizon);
+    CHECK(!on.plans.empty());
 }
 
 TEST_CASE("the action priority leaves the plans unchanged") {
