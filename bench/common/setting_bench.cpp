@@ -39,8 +39,8 @@ void set(hybrid::solve_options& opt, bool on) {
 
 template <class P>
 void compare(const typename P::instance_type& in, const std::string& name, const char* config,
-             const bench::off_on_arguments& args, bool interleaves = true) {
-    if (lifting && !interleaves) return;
+             const bench::off_on_arguments& args) {
+    if (lifting && !P::engine_type::interleaves) return;
     for (hybrid::mode mode : {hybrid::mode::first, hybrid::mode::all})
         if (!bench::compare_off_on<P>(in, name, config, mode, args, summary, "SETTING_BENCH_ONLY", set)) status = 1;
 }
@@ -64,14 +64,13 @@ int main(int argc, char** argv) {
             const auto in = legged::load_instance(file.string());
             compare<planner<legged::domain, Interleaved<leg_reach>, Interleaved<balance>>>(in, name, "all=int", args);
             compare<planner<legged::domain, Pre<leg_reach>, Interleaved<balance>>>(in, name, "leg=pre,bal=int", args);
-            compare<planner<legged::domain, Replan<leg_reach>, Replan<balance>>>(in, name, "all=repl", args, false);
+            compare<planner<legged::domain, Replan<leg_reach>, Replan<balance>>>(in, name, "all=repl", args);
         } else {
             using manipulation::payload_check, manipulation::robots_check;
             const auto in = manipulation::load_instance(file.string());
             compare<planner<manipulation::domain, Interleaved<robots_check>, Interleaved<payload_check>>>(
                 in, name, "all=int", args);
-            compare<planner<manipulation::domain, Pre<robots_check>, Pre<payload_check>>>(in, name, "all=pre", args,
-                                                                                          false);
+            compare<planner<manipulation::domain, Pre<robots_check>, Pre<payload_check>>>(in, name, "all=pre", args);
         }
     }
     summary.print();
