@@ -102,4 +102,20 @@ TEST_CASE("explore: plan counts of the tutorial domain") {
     CHECK(count_plans(g, 4) > 0);
 }
 
+TEST_CASE("explore: broken_implied finds the first reachable state that breaks an implied clause") {
+    toy::instance in{.cells = 3, .start = 0};
+    auto g = lower<toy::domain>(in);
+    simulator sim(g);
+    // The robot's position has exactly one value in every state: a clause that holds.
+    g.implied.push_back({g.state(3), g.state(4), g.state(5)});
+    CHECK(!broken_implied(g, 20));
+    // Lamp 2 stays off: false once the robot is on cell 2 (a jump cannot get there:
+    // it skips the last cell) and toggles it, two moves and a toggle from S0.
+    g.implied.push_back({g.state(2, false)});
+    CHECK(!broken_implied(g, 2));
+    const auto broken = broken_implied(g, 3);
+    REQUIRE(broken);
+    CHECK_THAT(*broken, Catch::Contains(sim.describe(g.implied.back())) && Catch::Contains("3 steps from S0"));
+}
+
 } // namespace explore_test

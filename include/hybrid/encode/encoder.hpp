@@ -3,7 +3,7 @@
 // planning as satisfiability, with explanatory frame axioms):
 //   state t    — the atoms of S_t, exactly-one per functional fluent (a ladder,
 //                or the product encoding on many values: cardinality.hpp),
-//                the invariants;
+//                the invariants and the domain's implied clauses;
 //   step t     — the actions of step t, their preconditions and step rules,
 //                effects into S_{t+1}, and the frame axioms derived from the
 //                effects: an atom changes only when an effect that makes the
@@ -36,9 +36,11 @@ public:
     /// `bounds`, when given, must be of g and outlive the encoder. An at-most-one over
     /// `product_from` or more literals takes the product encoding, a shorter one the
     /// ladder (cardinality.hpp; ladder_only: the ladder everywhere).
+    /// `implied`: add the problem's implied clauses to every state (ground_problem::implied).
     explicit encoder(const model::ground_problem& g, const reachability_units* bounds = nullptr,
-                     std::size_t product_from = product_threshold)
-        : g_(&g), bounds_(bounds), product_from_(product_from), makes_true_(g.num_atoms), makes_false_(g.num_atoms) {
+                     std::size_t product_from = product_threshold, bool implied = true)
+        : g_(&g), bounds_(bounds), product_from_(product_from), implied_(implied), makes_true_(g.num_atoms),
+          makes_false_(g.num_atoms) {
         in_group_.assign(g.num_atoms, 0);
         for (const auto& grp : g.groups)
             for (int v = 0; v < grp.size; ++v) in_group_[grp.first + v] = 1;
@@ -161,6 +163,8 @@ private:
             }
         }
         for (const auto& c : g_->invariants) add_state_clause(s, t, c, sat::no_lit);
+        if (implied_)
+            for (const auto& c : g_->implied) add_state_clause(s, t, c, sat::no_lit);
         if (bounds_ && t > 0)
             for (const auto& k : bounds_->facts())
                 if (!bounds_->may_hold(k, t, -1)) clause(s, {refuted_lit(t, k)});
@@ -223,6 +227,7 @@ private:
     const model::ground_problem* g_;
     const reachability_units* bounds_;
     std::size_t product_from_;
+    bool implied_;
     std::vector<std::vector<std::int32_t>> makes_true_, makes_false_;
     std::vector<char> in_group_;
     std::vector<sat::var> state_base_, action_base_;

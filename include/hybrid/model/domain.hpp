@@ -10,6 +10,7 @@
 //         static void goal(auto& g);                    // S_n
 //         static void step_rules(auto& s);              // optional: which actions share a step
 //         static void invariants(auto& s);              // optional: clauses on every state
+//         static void implied(auto& s);                 // optional: clauses every reachable state keeps
 //         using goal_bound = ...;                       // optional: see below
 //     };
 // A goal bound is a type like a check's: static void reads(auto& r) names the
@@ -20,6 +21,12 @@
 // a state of depth t at makespan n when t + steps > n (search/states/bounds.hpp).
 // steps may take a third argument, const hybrid::enforced_checks<domain>&, to rely
 // on a check only where every state the search keeps passes it.
+// An implied clause (s.clause, s.never, as in invariants) holds in S0 and in every
+// state that steps reach from it, whatever the invariants: the actions keep it, so it
+// forbids nothing. The SAT encoding adds them to every state (lemmas that CDCL would
+// otherwise learn anew in each state, solve_options::implied_clauses); a clause that
+// does not hold loses plans, which model::broken_implied (explore.hpp) finds on a small
+// instance.
 // A step is any set of actions the step rules allow. Unless they ask for one
 // (s.at_least_one(...)), that includes the empty set: a no-op step, which
 // changes nothing and counts toward the makespan.

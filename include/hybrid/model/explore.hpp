@@ -5,6 +5,9 @@
 #include <cstdint>
 #include <functional>
 #include <map>
+#include <optional>
+#include <set>
+#include <string>
 #include <vector>
 
 #include "simulate.hpp"
@@ -82,6 +85,44 @@ inline std::uint64_t count_plans(
     for (const auto& [s, ways] : layer)
         if (sim.goal_holds(s)) total += ways;
     return total;
+}
+
+/// The first implied clause (ground_problem::implied) that a state reachable within
+/// `steps` steps breaks, with that state's distance: what the domain's `implied` hook
+/// claims, tested by brute force (every valid state, checks not applied, as they only
+/// remove states). Empty: the clauses hold wherever `steps` steps reach. Only for small
+/// instances.
+inline std::optional<std::string> broken_implied(const ground_problem& g, int steps) {
+    simulator sim(g);
+    auto broken = [&](const state& s) -> const std::vector<literal>* {
+        for (const auto& c : g.implied) {
+            bool sat = false;
+            for (literal l : c) sat = sat || (s[l.index] != l.negated);
+            if (!sat) return &c;
+        }
+        return nullptr;
+    };
+    std::set<state> seen;
+    std::vector<state> layer;
+    if (!sim.refuse_state(g.initial)) {
+        seen.insert(g.initial);
+        layer.push_back(g.initial);
+    }
+    for (int t = 0; !layer.empty(); ++t) {
+        for (const auto& s : layer)
+            if (const auto* c = broken(s))
+                return "the implied clause " + sim.describe(*c) + " fails in a state " + std::to_string(t) +
+                       " steps from S0";
+        if (t == steps) break;
+        std::vector<state> next;
+        for (const auto& s : layer)
+            for (const auto& step : valid_steps(g, s)) {
+                auto s2 = sim.successor(s, step);
+                if (s2 && !sim.refuse_state(*s2) && seen.insert(*s2).second) next.push_back(std::move(*s2));
+            }
+        layer = std::move(next);
+    }
+    return std::nullopt;
 }
 
 } // namespace hybrid::model

@@ -116,6 +116,10 @@ struct ground_problem {
     // every state
     std::vector<std::vector<literal>> invariants;        ///< clauses over one state
     std::vector<std::vector<literal>> state_at_most_one; ///< at most one true, per state
+    /// Clauses over one state that every reachable state satisfies anyway (the domain's
+    /// `implied` hook): lemmas for the SAT search, which the state-space search and the
+    /// validation of plans need not test. broken_implied (explore.hpp) checks the claim.
+    std::vector<std::vector<literal>> implied;
     // final state
     std::vector<std::vector<literal>> goal; ///< clauses over S_n
     // checks

@@ -173,6 +173,10 @@ template <class D> ground_problem detail::lower_checked(const typename D::instan
         invariant_context<D> s(lay, g);
         D::invariants(s);
     }
+    if constexpr (requires(implied_context<D> & s) { D::implied(s); }) {
+        implied_context<D> s(lay, g);
+        D::implied(s);
+    }
     {
         initial_context<D> s(lay, g);
         D::initial(s);

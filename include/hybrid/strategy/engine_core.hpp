@@ -94,7 +94,7 @@ public:
         } catch (const limit_reached&) {
             throw time_limit_error("the time limit ran out while Pre's checks were precomputed for the formula");
         }
-        encode::encoder enc(*g_, bounds(), product_from());
+        encode::encoder enc(*g_, bounds(), product_from(), opt_.implied_clauses);
         for (int t = 0; t <= n; ++t) {
             enc.extend_to(buf, t);
             add_state_constraints(buf, enc, t, false);
@@ -236,7 +236,7 @@ private:
             propagator_ = std::make_unique<model_hook>(model_hook{on_model, this});
         }
         solver_ = std::make_unique<solver_type>(*propagator_, opt_.sat);
-        encoder_ = std::make_unique<encode::encoder>(*g_, bounds(), product_from());
+        encoder_ = std::make_unique<encode::encoder>(*g_, bounds(), product_from(), opt_.implied_clauses);
         nogoods_.mark_applied();
         states_ = 0;
         goal_added_ = false;

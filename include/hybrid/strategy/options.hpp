@@ -44,6 +44,9 @@ struct solve_options {
     /// Add the reachability bounds' units to the SAT encoding (encode/reachability_units.hpp):
     /// implied clauses, the same plans; false gives the paper's encoding as it is.
     bool reachability_units = true;
+    /// Add the domain's implied clauses (its `implied` hook, model/domain.hpp) to every
+    /// state of the SAT encoding: the same plans; false leaves them to be learnt.
+    bool implied_clauses = true;
     /// Widen the nogoods of the checks that explain their failures (the `explain`
     /// hook of model/check.hpp) in Interleaved and Replan: the same plans; false
     /// gives one nogood per failing input.
