@@ -4,6 +4,8 @@
 //   action_priority  the SAT search decides the action variables first, earlier steps first
 //   lift_nogoods     Interleaved adds each check nogood in every state (only the
 //                    configurations that interleave a check run: it changes no other)
+//   implied_clauses  the domain's implied clauses in every state of the encoding
+//                    (only the domains with an `implied` hook: manipulation)
 // One line per instance, configuration, mode and seed:
 //   instance config mode seed plans off_s on_s off_conflicts on_conflicts
 // and a last line per configuration and mode with the geometric means of off_s/on_s
@@ -28,11 +30,13 @@ namespace {
 
 int status = 0;
 bench::off_on_summary summary;
-bool lifting = false; // the setting is lift_nogoods: the configurations without Interleaved are left out
+std::string setting;
 
 void set(hybrid::solve_options& opt, bool on) {
-    if (lifting)
+    if (setting == "lift_nogoods")
         opt.lift_nogoods = on;
+    else if (setting == "implied_clauses")
+        opt.implied_clauses = on;
     else
         opt.action_priority = on;
 }
@@ -40,7 +44,7 @@ void set(hybrid::solve_options& opt, bool on) {
 template <class P>
 void compare(const typename P::instance_type& in, const std::string& name, const char* config,
              const bench::off_on_arguments& args) {
-    if (lifting && !P::engine_type::interleaves) return;
+    if (setting == "lift_nogoods" && !P::engine_type::interleaves) return; // it changes no other
     for (hybrid::mode mode : {hybrid::mode::first, hybrid::mode::all})
         if (!bench::compare_off_on<P>(in, name, config, mode, args, summary, "SETTING_BENCH_ONLY", set)) status = 1;
 }
@@ -48,18 +52,19 @@ void compare(const typename P::instance_type& in, const std::string& name, const
 } // namespace
 
 int main(int argc, char** argv) {
-    const std::string which = argc > 1 ? argv[1] : "";
-    if (which != "action_priority" && which != "lift_nogoods") {
-        std::fprintf(stderr, "usage: setting_bench action_priority|lift_nogoods SEEDS TIMEOUT FILE...\n");
+    setting = argc > 1 ? argv[1] : "";
+    if (setting != "action_priority" && setting != "lift_nogoods" && setting != "implied_clauses") {
+        std::fprintf(stderr,
+                     "usage: setting_bench action_priority|lift_nogoods|implied_clauses SEEDS TIMEOUT FILE...\n");
         return 2;
     }
-    lifting = which == "lift_nogoods";
     const auto args = bench::parse_off_on(argc - 1, argv + 1, "setting_bench SETTING");
     using namespace hybrid;
     bench::print_off_on_header();
     for (const std::filesystem::path file : args.files) {
         const std::string name = file.stem().string();
         if (name.rfind("ll-", 0) == 0) {
+            if (setting == "implied_clauses") continue; // legged states none
             using legged::balance, legged::leg_reach;
             const auto in = legged::load_instance(file.string());
             compare<planner<legged::domain, Interleaved<leg_reach>, Interleaved<balance>>>(in, name, "all=int", args);

@@ -229,6 +229,24 @@ struct domain {
                         if (rod_fits(in, o, in.cell_at(i)) && rod_fits(in, p, in.cell_at(j)) && overlap(in, o, i, p, j))
                             s.never({s.template is<rod_at>(o, i), s.template is<rod_at>(p, j)});
     }
+    /// A held rod lies under the end effector that holds it: a grasp needs the end
+    /// effector on one of the rod's cells, and while it holds, each move takes the
+    /// rod along with it (both robots hold and move the same way). Implied, so the
+    /// plans are the same; stated, the SAT search need not learn it again in every
+    /// state (rm-05 INT ALL: about a fifth of the conflicts, docs/results.md).
+    static void implied(auto& s) {
+        const auto& in = s.instance();
+        for (int r = 0; r < 2; ++r)
+            for (int o = 0; o < rod_id::count(in); ++o) {
+                const cell off = offset_of(in.rods[o]);
+                for (int i = 0; i < in.cells(); ++i) {
+                    if (!rod_fits(in, o, in.cell_at(i))) continue;
+                    const cell c = in.cell_at(i), b{c.x + off.x, c.y + off.y};
+                    s.clause({!s.template is<holding>(r, o), !s.template is<rod_at>(o, i), s.template is<ee_at>(r, i),
+                              s.template is<ee_at>(r, in.index(b))});
+                }
+            }
+    }
     static void step_rules(auto& s) {
         for (int r = 0; r < 2; ++r) { // at most one action per robot
             auto mine = s.template all<move>([r](int rr, int) { return rr == r; });

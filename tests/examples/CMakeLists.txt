@@ -1,5 +1,5 @@
 hybrid_add_tests(examples legged_checks.cpp legged_load.cpp manipulation_checks.cpp manipulation_load.cpp
-  tutorial.cpp legged_plans.cpp manipulation_plans.cpp legged_explain.cpp)
+  manipulation_implied.cpp tutorial.cpp legged_plans.cpp manipulation_plans.cpp legged_explain.cpp)
 # They plan on the tutorial's fetch domain with its compiled engines.
 hybrid_compiled_engines(examples_tests tutorial)
 # The plan tests: the default entry skips the cases tagged [.slow]; a second
