@@ -2,6 +2,7 @@
 // The domain's transition system, executed directly on the ground problem's
 // rules — no clauses involved. It is the semantics the encoder must agree with:
 // the plan validator and the breadth-first enumerator of the tests run on it.
+#include <algorithm>
 #include <functional>
 #include <optional>
 #include <string>
@@ -19,7 +20,25 @@ using state = std::vector<bool>;
 
 class simulator {
 public:
-    explicit simulator(const ground_problem& g) : g_(&g) {}
+    /// Indexes the rules by what they need to be tested: a clause with a literal !x holds
+    /// wherever x is false, so it is tested only in the steps with action x (step
+    /// clauses) or the states with x true (invariants), by its first such literal; an
+    /// effect only in the steps with its action. The first failing rule reported is the
+    /// first in the problem's order, as a scan of every rule would find it.
+    explicit simulator(const ground_problem& g)
+        : g_(&g), step_clauses_of_(g.num_actions), effects_of_(g.num_actions), invariants_of_(g.num_atoms) {
+        for (std::size_t k = 0; k < g.step_clauses.size(); ++k) {
+            const auto& c = g.step_clauses[k];
+            auto guard = std::find_if(c.begin(), c.end(), [&](literal l) { return l.negated && g.is_action(l); });
+            (guard == c.end() ? unguarded_steps_ : step_clauses_of_[guard->index - g.num_atoms]).push_back(k);
+        }
+        for (std::size_t e = 0; e < g.effects.size(); ++e) effects_of_[g.effects[e].action].push_back(e);
+        for (std::size_t k = 0; k < g.invariants.size(); ++k) {
+            const auto& c = g.invariants[k];
+            auto guard = std::find_if(c.begin(), c.end(), [](literal l) { return l.negated; });
+            (guard == c.end() ? unguarded_invariants_ : invariants_of_[guard->index]).push_back(k);
+        }
+    }
 
     /// Why the action set cannot be a step in `s` (empty optional: it can).
     /// An empty set is a step like any other, a no-op, when the step rules
@@ -35,11 +54,18 @@ public:
             bool v = g_->is_action(l) ? on[l.index - g_->num_atoms] : s[l.index];
             return v != l.negated;
         };
-        for (const auto& c : g_->step_clauses) {
-            bool sat = false;
-            for (literal l : c) sat = sat || holds(l);
-            if (!sat) return "a precondition or step rule fails: " + describe(c);
-        }
+        // The first failing clause in the problem's order, as a scan of them all would report.
+        std::size_t failing = g_->step_clauses.size();
+        auto test = [&](const std::vector<std::size_t>& ks) {
+            for (auto k : ks)
+                if (k < failing && std::none_of(g_->step_clauses[k].begin(), g_->step_clauses[k].end(), holds))
+                    failing = k;
+        };
+        test(unguarded_steps_);
+        for (std::int32_t a = 0; a < g_->num_actions; ++a)
+            if (on[a]) test(step_clauses_of_[a]);
+        if (failing < g_->step_clauses.size())
+            return "a precondition or step rule fails: " + describe(g_->step_clauses[failing]);
         std::vector<int> members(g_->action_groups.size(), 0);
         for (std::size_t k = 0; k < g_->action_groups.size(); ++k) {
             for (auto a : g_->action_groups[k].actions) members[k] += on[a];
@@ -60,14 +86,17 @@ public:
         for (auto a : acts)
             if (a >= 0 && a < g_->num_actions) on[a] = 1;
         std::vector<signed char> set(g_->num_atoms, -1);
-        for (const auto& e : g_->effects) {
-            if (!on[e.action]) continue;
-            bool fire = true;
-            for (literal c : e.conditions) fire = fire && (s[c.index] != c.negated);
-            if (!fire) continue;
-            signed char v = e.target.negated ? 0 : 1;
-            if (set[e.target.index] != -1 && set[e.target.index] != v) return std::nullopt;
-            set[e.target.index] = v;
+        for (std::int32_t a = 0; a < g_->num_actions; ++a) { // the outcome is the same in any order
+            if (!on[a]) continue;
+            for (auto k : effects_of_[a]) {
+                const auto& e = g_->effects[k];
+                bool fire = true;
+                for (literal c : e.conditions) fire = fire && (s[c.index] != c.negated);
+                if (!fire) continue;
+                signed char v = e.target.negated ? 0 : 1;
+                if (set[e.target.index] != -1 && set[e.target.index] != v) return std::nullopt;
+                set[e.target.index] = v;
+            }
         }
         state next = s;
         // A new value of a functional fluent replaces the old one.
@@ -96,11 +125,17 @@ public:
             for (int v = 0; v < grp.size; ++v) n += s[grp.first + v];
             if (n != 1) return "a functional fluent has " + std::to_string(n) + " values";
         }
-        for (const auto& c : g_->invariants) {
-            bool sat = false;
-            for (literal l : c) sat = sat || (s[l.index] != l.negated);
-            if (!sat) return "an invariant fails: " + describe(c);
-        }
+        std::size_t failing = g_->invariants.size(); // the first in the problem's order, as above
+        auto test = [&](const std::vector<std::size_t>& ks) {
+            for (auto k : ks)
+                if (k < failing && std::none_of(g_->invariants[k].begin(), g_->invariants[k].end(),
+                                                [&](literal l) { return s[l.index] != l.negated; }))
+                    failing = k;
+        };
+        test(unguarded_invariants_);
+        for (std::int32_t x = 0; x < g_->num_atoms; ++x)
+            if (s[x]) test(invariants_of_[x]);
+        if (failing < g_->invariants.size()) return "an invariant fails: " + describe(g_->invariants[failing]);
         for (const auto& amo : g_->state_at_most_one) {
             int n = 0;
             for (literal l : amo) n += (s[l.index] != l.negated);
@@ -146,6 +181,8 @@ public:
 
 private:
     const ground_problem* g_;
+    std::vector<std::size_t> unguarded_steps_, unguarded_invariants_;
+    std::vector<std::vector<std::size_t>> step_clauses_of_, effects_of_, invariants_of_;
 };
 
 } // namespace hybrid::model
