@@ -30,20 +30,21 @@ std::string instance(const std::string& name) { return instance_file("manipulati
 } // namespace
 
 // Which runs go where was measured (Release, hybrid-plan): PRE and INT ALL take
-// 0.05-5 s on rm-01..04 and about 9 s each on rm-05; REPL finds each plan within
-// 4 s; FILT ALL takes 1.4 s on rm-02 (29 250 refuted candidates) but finds no plan
-// of rm-01 within 30 s, so FILT runs FIRST on rm-02..05 only.
+// 0.03-0.7 s on rm-01..04 and about 1 s each on rm-05; REPL finds each plan within
+// 0.6 s and all of them within 1.1 s on rm-01..04, 4.2 s on rm-05; FILT ALL takes
+// 1.2 s on rm-02 (29 250 refuted candidates) but finds no plan of rm-01 within 20 s,
+// so FILT runs FIRST on rm-02..05 only.
 TEST_CASE("manipulation: ALL with PRE and INT on rm-01..rm-04") {
     for (const char* name : {"rm-01", "rm-02", "rm-03", "rm-04"})
         for (const char* spec : {"all=int", "all=pre"}) check_all(instance(name), spec);
 }
 
-TEST_CASE("manipulation: ALL with PRE and INT on rm-05", "[.slow]") {
-    for (const char* spec : {"all=int", "all=pre"}) check_all(instance("rm-05"), spec);
+TEST_CASE("manipulation: ALL with PRE, INT and REPL on rm-05", "[.slow]") {
+    for (const char* spec : {"all=int", "all=pre", "all=repl"}) check_all(instance("rm-05"), spec);
 }
 
-TEST_CASE("manipulation: ALL with REPL on rm-01 and rm-02, with FILT on rm-02") {
-    for (const char* name : {"rm-01", "rm-02"}) check_all(instance(name), "all=repl");
+TEST_CASE("manipulation: ALL with REPL on rm-01..rm-04, with FILT on rm-02") {
+    for (const char* name : {"rm-01", "rm-02", "rm-03", "rm-04"}) check_all(instance(name), "all=repl");
     check_all(instance("rm-02"), "all=filt");
 }
 
