@@ -149,31 +149,29 @@ protected:
     ground_problem* ground_;
 };
 
-/// Rules on every state: invariants.
-template <class D> class invariant_context : public state_view<D> {
+/// Clauses over every state, into the ground problem's list `Clauses`.
+template <class D, std::vector<std::vector<literal>> ground_problem::*Clauses>
+class state_clause_context : public state_view<D> {
 public:
     using state_view<D>::state_view;
-    void clause(std::vector<literal> lits) { this->ground_->invariants.push_back(std::move(lits)); }
+    void clause(std::vector<literal> lits) { (this->ground_->*Clauses).push_back(std::move(lits)); }
     void never(std::initializer_list<literal> conj) {
         std::vector<literal> c;
         for (literal l : conj) c.push_back(!l);
         clause(std::move(c));
     }
+};
+
+/// Rules on every state: invariants.
+template <class D> class invariant_context : public state_clause_context<D, &ground_problem::invariants> {
+public:
+    using state_clause_context<D, &ground_problem::invariants>::state_clause_context;
     void at_most_one(std::vector<literal> lits) { this->ground_->state_at_most_one.push_back(std::move(lits)); }
 };
 
 /// Lemmas on every state: clauses the actions keep true from S0 on, so that stating
 /// them changes no plan (ground_problem::implied).
-template <class D> class implied_context : public state_view<D> {
-public:
-    using state_view<D>::state_view;
-    void clause(std::vector<literal> lits) { this->ground_->implied.push_back(std::move(lits)); }
-    void never(std::initializer_list<literal> conj) {
-        std::vector<literal> c;
-        for (literal l : conj) c.push_back(!l);
-        clause(std::move(c));
-    }
-};
+template <class D> using implied_context = state_clause_context<D, &ground_problem::implied>;
 
 /// Rules on one step: state at t and actions at t. What they do not forbid is a
 /// step, the empty set of actions too (a no-op step) unless at_least_one asks for one.
