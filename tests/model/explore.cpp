@@ -61,7 +61,7 @@ TEST_CASE("explore: valid_steps lists exactly the action sets the simulator acce
                     if (mask >> a & 1u) acts.push_back(a);
                 if (!sim.refuse_step(s, acts) && sim.successor(s, acts)) by_subsets.push_back(acts);
             }
-            auto steps = valid_steps(g, s);
+            auto steps = valid_steps(sim, s);
             std::sort(steps.begin(), steps.end());
             std::sort(by_subsets.begin(), by_subsets.end());
             CHECK(steps == by_subsets);

@@ -14,9 +14,10 @@
 
 namespace hybrid::model {
 
-/// Every valid step (action set, the empty one included) from state s, in increasing id order.
-inline std::vector<std::vector<std::int32_t>> valid_steps(const ground_problem& g, const state& s) {
-    simulator sim(g);
+/// Every valid step (action set, the empty one included) from state s, in increasing id
+/// order. The caller's simulator, built once for the whole exploration (it indexes the rules).
+inline std::vector<std::vector<std::int32_t>> valid_steps(const simulator& sim, const state& s) {
+    const ground_problem& g = sim.problem();
     // Actions whose own preconditions (clauses over the state and this action only) hold.
     std::vector<char> possible(g.num_actions, 1);
     for (std::int32_t a = 0; a < g.num_actions; ++a) possible[a] = g.enabled[a];
@@ -74,7 +75,7 @@ inline std::uint64_t count_plans(
     for (int t = 0; t < n; ++t) {
         std::map<state, std::uint64_t> next;
         for (const auto& [s, ways] : layer)
-            for (const auto& step : valid_steps(g, s)) {
+            for (const auto& step : valid_steps(sim, s)) {
                 auto s2 = sim.successor(s, step);
                 if (!s2 || sim.refuse_state(*s2) || !keep(*s2)) continue;
                 next[*s2] += ways;
@@ -95,11 +96,8 @@ inline std::uint64_t count_plans(
 inline std::optional<std::string> broken_implied(const ground_problem& g, int steps) {
     simulator sim(g);
     auto broken = [&](const state& s) -> const std::vector<literal>* {
-        for (const auto& c : g.implied) {
-            bool sat = false;
-            for (literal l : c) sat = sat || (s[l.index] != l.negated);
-            if (!sat) return &c;
-        }
+        for (const auto& c : g.implied)
+            if (!clause_holds(c, s)) return &c;
         return nullptr;
     };
     std::set<state> seen;
@@ -116,7 +114,7 @@ inline std::optional<std::string> broken_implied(const ground_problem& g, int st
         if (t == steps) break;
         std::vector<state> next;
         for (const auto& s : layer)
-            for (const auto& step : valid_steps(g, s)) {
+            for (const auto& step : valid_steps(sim, s)) {
                 auto s2 = sim.successor(s, step);
                 if (s2 && !sim.refuse_state(*s2) && seen.insert(*s2).second) next.push_back(std::move(*s2));
             }

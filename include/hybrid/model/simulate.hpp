@@ -18,6 +18,11 @@ namespace hybrid::model {
 
 using state = std::vector<bool>;
 
+/// Whether clause c (over state atoms) holds in s.
+inline bool clause_holds(const std::vector<literal>& c, const state& s) {
+    return std::any_of(c.begin(), c.end(), [&](literal l) { return s[l.index] != l.negated; });
+}
+
 class simulator {
 public:
     /// Indexes the rules by what they need to be tested: a clause with a literal !x holds
@@ -54,16 +59,9 @@ public:
             bool v = g_->is_action(l) ? on[l.index - g_->num_atoms] : s[l.index];
             return v != l.negated;
         };
-        // The first failing clause in the problem's order, as a scan of them all would report.
-        std::size_t failing = g_->step_clauses.size();
-        auto test = [&](const std::vector<std::size_t>& ks) {
-            for (auto k : ks)
-                if (k < failing && std::none_of(g_->step_clauses[k].begin(), g_->step_clauses[k].end(), holds))
-                    failing = k;
-        };
-        test(unguarded_steps_);
-        for (std::int32_t a = 0; a < g_->num_actions; ++a)
-            if (on[a]) test(step_clauses_of_[a]);
+        const auto failing =
+            first_failing(g_->step_clauses, unguarded_steps_, step_clauses_of_, on,
+                          [&](const std::vector<literal>& c) { return std::any_of(c.begin(), c.end(), holds); });
         if (failing < g_->step_clauses.size())
             return "a precondition or step rule fails: " + describe(g_->step_clauses[failing]);
         std::vector<int> members(g_->action_groups.size(), 0);
@@ -125,16 +123,8 @@ public:
             for (int v = 0; v < grp.size; ++v) n += s[grp.first + v];
             if (n != 1) return "a functional fluent has " + std::to_string(n) + " values";
         }
-        std::size_t failing = g_->invariants.size(); // the first in the problem's order, as above
-        auto test = [&](const std::vector<std::size_t>& ks) {
-            for (auto k : ks)
-                if (k < failing && std::none_of(g_->invariants[k].begin(), g_->invariants[k].end(),
-                                                [&](literal l) { return s[l.index] != l.negated; }))
-                    failing = k;
-        };
-        test(unguarded_invariants_);
-        for (std::int32_t x = 0; x < g_->num_atoms; ++x)
-            if (s[x]) test(invariants_of_[x]);
+        const auto failing = first_failing(g_->invariants, unguarded_invariants_, invariants_of_, s,
+                                           [&](const std::vector<literal>& c) { return clause_holds(c, s); });
         if (failing < g_->invariants.size()) return "an invariant fails: " + describe(g_->invariants[failing]);
         for (const auto& amo : g_->state_at_most_one) {
             int n = 0;
@@ -145,12 +135,7 @@ public:
     }
 
     bool goal_holds(const state& s) const {
-        for (const auto& c : g_->goal) {
-            bool sat = false;
-            for (literal l : c) sat = sat || (s[l.index] != l.negated);
-            if (!sat) return false;
-        }
-        return true;
+        return std::all_of(g_->goal.begin(), g_->goal.end(), [&](const auto& c) { return clause_holds(c, s); });
     }
 
     /// The history S_0..S_n of a plan, or why it is not a valid plan of the
@@ -179,7 +164,27 @@ public:
         return s;
     }
 
+    const ground_problem& problem() const { return *g_; }
+
 private:
+    /// The index of the first clause of `clauses` that fails (clauses.size(): none),
+    /// testing only the unguarded ones and those guarded by an element set in `on`:
+    /// the one a scan of every clause in order would report.
+    template <class On, class Holds>
+    static std::size_t
+    first_failing(const std::vector<std::vector<literal>>& clauses, const std::vector<std::size_t>& unguarded,
+                  const std::vector<std::vector<std::size_t>>& guarded_by, const On& on, Holds holds) {
+        std::size_t failing = clauses.size();
+        auto test = [&](const std::vector<std::size_t>& ks) {
+            for (auto k : ks)
+                if (k < failing && !holds(clauses[k])) failing = k;
+        };
+        test(unguarded);
+        for (std::size_t x = 0; x < guarded_by.size(); ++x)
+            if (on[x]) test(guarded_by[x]);
+        return failing;
+    }
+
     const ground_problem* g_;
     std::vector<std::size_t> unguarded_steps_, unguarded_invariants_;
     std::vector<std::vector<std::size_t>> step_clauses_of_, effects_of_, invariants_of_;
