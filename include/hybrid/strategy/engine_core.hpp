@@ -250,6 +250,7 @@ private:
     /// A restart: a fresh solver at makespan n with everything kept (build); with
     /// warm restarts, it takes the old one's saved phases, not its clauses.
     void restart(int n) {
+        collect_propagator_counts();                  // the fresh propagator counts from zero
         auto old_propagator = std::move(propagator_); // the old solver points to it
         auto old = std::move(solver_);
         build(n);
@@ -438,13 +439,19 @@ private:
             stats_.variables = static_cast<std::uint64_t>(solver_->num_vars());
             stats_.clauses = solver_->num_clauses();
         }
+        collect_propagator_counts();
+        out.stats = std::move(stats_);
+    }
+
+    /// Adds the Interleaved propagator's nogood counts to the statistics. Called once
+    /// per propagator, before a restart replaces it and at the end.
+    void collect_propagator_counts() {
         if constexpr (Interleaves)
             if (propagator_)
                 for (std::size_t k = 0; k < stats_.checks.size(); ++k) {
                     stats_.checks[k].nogoods += propagator_->nogoods(k);
                     stats_.checks[k].lifted += propagator_->lifted(k);
                 }
-        out.stats = std::move(stats_);
     }
 
     const typename D::instance* in_;
