@@ -27,17 +27,33 @@ function(packaging_build_test name target)
   hybrid_test_cost(${name})
 endfunction()
 
-# Self-containment: one translation unit per header, including only that header (twice,
-# which also checks its include guard). The units see exactly what a consumer of
-# hybrid::hybrid sees — Boost and Eigen, not nlohmann/json or Catch2. They are only
-# parsed and checked (-fsyntax-only): they have no code of their own to generate, and
-# generating the inline functions of what they include took a third of their build.
-set(self_contained_sources)
-foreach(header ${hybrid_public_headers})
-  string(REGEX REPLACE "\\.hpp$" ".cpp" source "self_contained/${header}")
-  file(CONFIGURE OUTPUT ${source} CONTENT "#include <${header}>\n#include <${header}>\n" @ONLY)
-  list(APPEND self_contained_sources ${CMAKE_CURRENT_BINARY_DIR}/${source})
-endforeach()
+# Self-containment: every header compiles on its own, and twice (its include guard). The
+# units are chains of headers, each including the one before it (self_contained.cmake),
+# written at build time from the headers' includes, so that they follow every edit. The
+# units see exactly what a consumer of hybrid::hybrid sees — Boost and Eigen, not
+# nlohmann/json or Catch2. They are only parsed and checked (-fsyntax-only): they have no
+# code of their own to generate, and generating the inline functions of what they include
+# took a third of their build.
+# self_contained_units(VAR ROOT PREFIX OUT headers...) sets VAR to the units of the
+# headers (relative to ROOT) and adds the command that writes them into OUT.
+function(self_contained_units var root prefix out)
+  set(units)
+  set(sources)
+  foreach(header ${ARGN})
+    string(REGEX REPLACE "\\.hpp$" ".cpp" unit "${out}/${header}")
+    list(APPEND units ${unit})
+    list(APPEND sources ${root}/${header})
+  endforeach()
+  add_custom_command(OUTPUT ${units}
+    COMMAND ${CMAKE_COMMAND} -DROOT=${root} -DPREFIX=${prefix} -DOUT=${out}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/self_contained.cmake
+    DEPENDS ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/self_contained.cmake
+    COMMENT "Self-containment units of ${prefix}/")
+  set(${var} ${units} PARENT_SCOPE)
+endfunction()
+
+self_contained_units(self_contained_sources ${PROJECT_SOURCE_DIR}/include hybrid
+  ${CMAKE_CURRENT_BINARY_DIR}/self_contained ${hybrid_public_headers})
 add_library(packaging_self_contained OBJECT EXCLUDE_FROM_ALL ${self_contained_sources})
 target_link_libraries(packaging_self_contained PRIVATE hybrid_dev)
 target_compile_options(packaging_self_contained PRIVATE -fsyntax-only)
@@ -47,12 +63,8 @@ packaging_build_test(packaging_self_contained packaging_self_contained)
 file(GLOB_RECURSE hybrid_tool_headers CONFIGURE_DEPENDS
   RELATIVE ${PROJECT_SOURCE_DIR}/tools/lib ${PROJECT_SOURCE_DIR}/tools/lib/*.hpp)
 list(SORT hybrid_tool_headers)
-set(tool_self_contained_sources)
-foreach(header ${hybrid_tool_headers})
-  string(REGEX REPLACE "\\.hpp$" ".cpp" source "self_contained_tools/${header}")
-  file(CONFIGURE OUTPUT ${source} CONTENT "#include <${header}>\n#include <${header}>\n" @ONLY)
-  list(APPEND tool_self_contained_sources ${CMAKE_CURRENT_BINARY_DIR}/${source})
-endforeach()
+self_contained_units(tool_self_contained_sources ${PROJECT_SOURCE_DIR}/tools/lib hybrid_tools
+  ${CMAKE_CURRENT_BINARY_DIR}/self_contained_tools ${hybrid_tool_headers})
 add_library(packaging_tools_self_contained OBJECT EXCLUDE_FROM_ALL ${tool_self_contained_sources})
 target_link_libraries(packaging_tools_self_contained PRIVATE hybrid_dev hybrid::tools)
 target_compile_options(packaging_tools_self_contained PRIVATE -fsyntax-only)
