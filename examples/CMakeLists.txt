@@ -6,6 +6,9 @@ foreach(domain legged manipulation tutorial)
   target_link_libraries(hybrid_${domain}_planners PRIVATE hybrid_dev PUBLIC hybrid::hybrid)
   target_include_directories(hybrid_${domain}_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+# The tutorial's fetch domain only plans small problems (the tutorial, the tests and the
+# snippets): its planners build at -O1 (24 CPU-s, against 35 at -O3).
+target_compile_options(hybrid_tutorial_planners PRIVATE $<$<CONFIG:Release>:-O1>)
 
 # hybrid_compiled_engines(TARGET DOMAIN...) — TARGET takes the engines of each DOMAIN
 # from hybrid_DOMAIN_planners instead of instantiating them in each of its units (the
