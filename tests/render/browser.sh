@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# The plan viewer in a real browser: renders a plan of INSTANCE to an HTML page,
-# loads it in headless Chromium with #selftest (the page presses "next" through
+# The plan viewer in a real browser: renders the first plan of INSTANCE (every check
+# interleaved) to an HTML page with hybrid-plan --render, loads it in headless Chromium with #selftest (the page presses "next" through
 # every state and "prev" back, and writes the outcome into #status), reads the
 # DOM, and checks the status names the plan's number of steps with no script
 # error. Also takes a screenshot (SCREENSHOT, optional, of state #step=K).
 # Exit 77 (ctest: skipped) when no Chromium is installed.
-#   browser.sh MAKE_PAGE INSTANCE WORK_DIR [SCREENSHOT.png [STEP]]
+#   browser.sh HYBRID_PLAN INSTANCE WORK_DIR [SCREENSHOT.png [STEP]]
 set -euo pipefail
-make_page=$1 instance=$2 work=$3 screenshot=${4:-} step=${5:-0}
+hybrid_plan=$1 instance=$2 work=$3 screenshot=${4:-} step=${5:-0}
 
 browser=$(command -v chromium || command -v chromium-browser || true)
 if [[ -z "$browser" ]]; then
@@ -17,7 +17,10 @@ fi
 
 mkdir -p "$work"
 page="$work/$(basename "$instance" .json).html"
-steps=$("$make_page" "$instance" "$page")
+# A FIRST plan has the instance's horizon as its number of steps.
+steps=$("$hybrid_plan" --instance "$instance" --strategy all=int --mode first --render "$page" |
+  sed -n 's/^ *"horizon": *\([0-9]*\),*$/\1/p')
+[[ -n "$steps" ]] || { echo "FAIL: hybrid-plan --render gave no horizon" >&2; exit 1; }
 profile=$(mktemp -d)
 trap 'rm -rf "$profile"' EXIT
 
