@@ -34,9 +34,11 @@ if(NOT status EQUAL 0)
   message(FATAL_ERROR "hybrid_consumer exited with ${status}")
 endif()
 
-execute_process(COMMAND ${WORK_DIR}/build/hybrid_consumer_warnings
-  RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
-message(STATUS "hybrid_consumer_warnings: ${output}")
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "hybrid_consumer_warnings exited with ${status}")
+if(MODE STREQUAL "add_subdirectory") # built only there (consumer/CMakeLists.txt)
+  execute_process(COMMAND ${WORK_DIR}/build/hybrid_consumer_warnings
+    RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
+  message(STATUS "hybrid_consumer_warnings: ${output}")
+  if(NOT status EQUAL 0)
+    message(FATAL_ERROR "hybrid_consumer_warnings exited with ${status}")
+  endif()
 endif()

@@ -27,7 +27,10 @@ target_compile_options(hybrid_consumer PRIVATE -Wall -Wextra -Werror)
 target_compile_definitions(hybrid_consumer PRIVATE EXPECTED_HYBRID_VERSION="${hybrid_VERSION}")
 
 # A domain of the user's own, built with warnings as errors (the library's headers
-# must stay quiet about their own code).
-add_executable(hybrid_consumer_warnings warnings.cpp)
-target_link_libraries(hybrid_consumer_warnings PRIVATE hybrid::hybrid)
-target_compile_options(hybrid_consumer_warnings PRIVATE -Wall -Wextra -Werror)
+# must stay quiet about their own code). Only as a subproject: the include folders of
+# an installed (imported) target are system folders, whose warnings GCC does not report.
+if(HYBRID_CONSUMER_MODE STREQUAL "add_subdirectory")
+  add_executable(hybrid_consumer_warnings warnings.cpp)
+  target_link_libraries(hybrid_consumer_warnings PRIVATE hybrid::hybrid)
+  target_compile_options(hybrid_consumer_warnings PRIVATE -Wall -Wextra -Werror)
+endif()
