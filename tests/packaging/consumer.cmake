@@ -27,18 +27,17 @@ run(${CMAKE_COMMAND} -S ${CONSUMER_SOURCE_DIR} -B ${WORK_DIR}/build -G ${GENERAT
     -DHYBRID_CONSUMER_MODE=${MODE} ${consumer_options})
 run(${CMAKE_COMMAND} --build ${WORK_DIR}/build --parallel ${JOBS})
 
-execute_process(COMMAND ${WORK_DIR}/build/hybrid_consumer
-  RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
-message(STATUS "hybrid_consumer: ${output}")
-if(NOT status EQUAL 0)
-  message(FATAL_ERROR "hybrid_consumer exited with ${status}")
-endif()
-
-if(MODE STREQUAL "add_subdirectory") # built only there (consumer/CMakeLists.txt)
-  execute_process(COMMAND ${WORK_DIR}/build/hybrid_consumer_warnings
+# run_program(NAME): runs the consumer's program NAME, which must exit with 0.
+function(run_program name)
+  execute_process(COMMAND ${WORK_DIR}/build/${name}
     RESULT_VARIABLE status OUTPUT_VARIABLE output ERROR_VARIABLE output)
-  message(STATUS "hybrid_consumer_warnings: ${output}")
+  message(STATUS "${name}: ${output}")
   if(NOT status EQUAL 0)
-    message(FATAL_ERROR "hybrid_consumer_warnings exited with ${status}")
+    message(FATAL_ERROR "${name} exited with ${status}")
   endif()
+endfunction()
+
+run_program(hybrid_consumer)
+if(MODE STREQUAL "add_subdirectory") # built only there (consumer/CMakeLists.txt)
+  run_program(hybrid_consumer_warnings)
 endif()
