@@ -8,8 +8,8 @@
 # includes bring, since everything before it is in its include closure anyway. So the
 # headers are covered by such chains (greedily, from the header with the largest closure
 # down), and each chain is one unit: the include closure of its last header is parsed
-# once for all of them (the headers of the library: 91 CPU-s one unit per header, 47 as
-# chains). A header whose include closure holds it back (solver.hpp and the files of its
+# once for all of them (the library's headers, built with two jobs on a 2-core machine:
+# 116 CPU-s one unit per header, 69 as chains). A header whose include closure holds it back (solver.hpp and the files of its
 # member definitions include each other) starts a chain of its own. Each unit then
 # includes its headers again, which checks their include guards.
 cmake_minimum_required(VERSION 3.20)
@@ -90,29 +90,20 @@ foreach(entry ${by_size})
     set(current ${next})
   endwhile()
   list(APPEND tops ${h})
-  string(REPLACE ";" "|" chain_${h} "${chain}")
+  set(chain_${h} ${chain})
 endforeach()
 
 foreach(h ${headers})
   string(REGEX REPLACE "\\.hpp$" ".cpp" unit ${OUT}/${h})
   if(h IN_LIST tops)
-    string(REPLACE "|" ";" chain "${chain_${h}}")
     set(content "// Self-containment of ${h} and the headers it includes before it (self_contained.cmake).\n")
-    foreach(x ${chain})
-      string(APPEND content "#include <${x}>\n")
-    endforeach()
-    foreach(x ${chain})
+    foreach(x ${chain_${h}} ${chain_${h}})
       string(APPEND content "#include <${x}>\n")
     endforeach()
   else()
     set(content "// ${h}: checked in the unit of a header that includes it (self_contained.cmake).\n")
   endif()
-  # Written only when changed, so that an unchanged unit is not compiled again.
-  set(old)
-  if(EXISTS ${unit})
-    file(READ ${unit} old)
-  endif()
-  if(NOT old STREQUAL content)
-    file(WRITE ${unit} "${content}")
-  endif()
+  # Written every time: the units leave no object (-fsyntax-only), so each build of the
+  # test compiles them all again anyway.
+  file(WRITE ${unit} "${content}")
 endforeach()
