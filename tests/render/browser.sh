@@ -1,9 +1,10 @@
 #!/usr/bin/env bash
 # The plan viewer in a real browser: renders the first plan of INSTANCE (every check
-# interleaved) to an HTML page with hybrid-plan --render, loads it in headless Chromium with #selftest (the page presses "next" through
-# every state and "prev" back, and writes the outcome into #status), reads the
-# DOM, and checks the status names the plan's number of steps with no script
-# error. Also takes a screenshot (SCREENSHOT, optional, of state #step=K).
+# interleaved) to an HTML page with hybrid-plan --render, loads it in headless Chromium
+# with #selftest (the page presses "next" through every state and "prev" back, and
+# writes the outcome into #status), reads the DOM, and checks the status names the
+# plan's number of steps with no script error. Also takes a screenshot (SCREENSHOT,
+# optional, of state #step=K).
 # Exit 77 (ctest: skipped) when no Chromium is installed.
 #   browser.sh HYBRID_PLAN INSTANCE WORK_DIR [SCREENSHOT.png [STEP]]
 set -euo pipefail
