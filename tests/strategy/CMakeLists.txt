@@ -1,5 +1,5 @@
 hybrid_add_tests(strategy combinations.cpp engine.cpp empty_steps.cpp diagnose.cpp composition.cpp
-  explanations.cpp result_table.cpp)
+  explanations.cpp pre.cpp result_table.cpp)
 # They plan on the tutorial's fetch domain with its compiled engines.
 hybrid_compiled_engines(strategy_tests tutorial)
 hybrid_test_target(empty_steps strategy_empty_steps)

@@ -100,6 +100,10 @@ inline model::literal input_literal(const model::check_input& x, int value, bool
 } // namespace detail
 
 /// The clauses (over one state) that forbid every failing input of ground check c.
+/// An input that does not matter in a row of the table (a lifted leg's cell for
+/// balance: relevant_if) is left out of that row's clauses, and the rows where such an
+/// input is not 0 are skipped: they repeat the row with 0 there (legged balance on 4 x 4
+/// cells: 83 521 rows of 1 048 576).
 inline std::vector<std::vector<model::literal>> support_clauses(const model::ground_check& gc,
                                                                 const std::vector<std::uint8_t>& table) {
     std::vector<std::vector<model::literal>> out;
@@ -115,33 +119,44 @@ inline std::vector<std::vector<model::literal>> support_clauses(const model::gro
     std::size_t s = 0; // the support input: largest domain, the last one on ties
     for (std::size_t i = 0; i < m; ++i)
         if (gc.inputs[i].domain() >= gc.inputs[s].domain()) s = i;
+    // The support input decides no other input's relevance, so a row's inputs decide
+    // which of them matter: a condition is an earlier boolean input, and every input
+    // after the support input has a smaller domain than it.
+    for ([[maybe_unused]] const auto& x : gc.inputs) assert(x.relevant_if != static_cast<std::int32_t>(s));
     const int ds = gc.inputs[s].domain();
     std::vector<std::uint64_t> stride(m, 1);
     for (std::size_t i = m - 1; i-- > 0;) stride[i] = stride[i + 1] * gc.inputs[i + 1].domain();
     std::uint64_t rest_count = table.size() / ds;
     std::vector<int> rest(m, 0); // value tuple with rest[s] unused
     std::vector<int> pass, fail;
+    // Whether input i goes into the clauses of the row `rest`. In a row that is not
+    // skipped every input that does not matter is 0, so its condition is read directly.
+    const auto counts = [&](std::size_t i) { return gc.relevant(i, rest); };
     for (std::uint64_t r = 0; r < rest_count; ++r) {
-        std::uint64_t base = 0;
-        for (std::size_t i = 0; i < m; ++i)
-            if (i != s) base += rest[i] * stride[i];
-        pass.clear();
-        fail.clear();
-        for (int v = 0; v < ds; ++v) (table[base + v * stride[s]] ? pass : fail).push_back(v);
-        if (!fail.empty()) {
-            std::vector<model::literal> prefix;
-            for (auto g : gc.guards) prefix.push_back(!g);
+        bool repeated = false;
+        for (std::size_t i = 0; i < m && !repeated; ++i) repeated = i != s && rest[i] != 0 && !counts(i);
+        if (!repeated) {
+            std::uint64_t base = 0;
             for (std::size_t i = 0; i < m; ++i)
-                if (i != s) prefix.push_back(detail::input_literal(gc.inputs[i], rest[i], false));
-            if (pass.size() + 1 <= fail.size() * prefix.size() + fail.size() || gc.inputs[s].size == 0) {
-                auto c = prefix;
-                for (int v : pass) c.push_back(detail::input_literal(gc.inputs[s], v, true));
-                out.push_back(std::move(c));
-            } else {
-                for (int v : fail) {
+                if (i != s) base += rest[i] * stride[i];
+            pass.clear();
+            fail.clear();
+            for (int v = 0; v < ds; ++v) (table[base + v * stride[s]] ? pass : fail).push_back(v);
+            if (!fail.empty()) {
+                std::vector<model::literal> prefix;
+                for (auto g : gc.guards) prefix.push_back(!g);
+                for (std::size_t i = 0; i < m; ++i)
+                    if (i != s && counts(i)) prefix.push_back(detail::input_literal(gc.inputs[i], rest[i], false));
+                if (pass.size() + 1 <= fail.size() * prefix.size() + fail.size() || gc.inputs[s].size == 0) {
                     auto c = prefix;
-                    c.push_back(detail::input_literal(gc.inputs[s], v, false));
+                    for (int v : pass) c.push_back(detail::input_literal(gc.inputs[s], v, true));
                     out.push_back(std::move(c));
+                } else {
+                    for (int v : fail) {
+                        auto c = prefix;
+                        c.push_back(detail::input_literal(gc.inputs[s], v, false));
+                        out.push_back(std::move(c));
+                    }
                 }
             }
         }
