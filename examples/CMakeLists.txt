@@ -6,6 +6,11 @@ foreach(domain legged manipulation tutorial)
   target_link_libraries(hybrid_${domain}_planners PRIVATE hybrid_dev PUBLIC hybrid::hybrid)
   target_include_directories(hybrid_${domain}_planners PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 endforeach()
+# The benchmark domains' planners build at -O2: the same searches as at -O3 took the same
+# time (hybrid-plan, 12 benchmark runs three times each, both builds in turn: 0.99× in
+# geometric mean) and build in about 47 CPU-s each instead of 56-59.
+target_compile_options(hybrid_legged_planners PRIVATE $<$<CONFIG:Release>:-O2>)
+target_compile_options(hybrid_manipulation_planners PRIVATE $<$<CONFIG:Release>:-O2>)
 # The tutorial's fetch domain only plans small problems (the tutorial, the tests and the
 # snippets): its planners build at -O1 (24 CPU-s, against 35 at -O3).
 target_compile_options(hybrid_tutorial_planners PRIVATE $<$<CONFIG:Release>:-O1>)
