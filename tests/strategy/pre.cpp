@@ -1,13 +1,18 @@
-// strategy/pre.hpp: Pre's support clauses forbid exactly the failing inputs of a table,
-// on random small checks (booleans and value groups, guards, inputs that matter only
-// when an earlier boolean is 1), checked on every assignment of their atoms.
+// strategy/pre.hpp: the precomputed table gives the check's answer on every input, and
+// the support clauses forbid exactly the failing inputs of a table, on random small
+// checks (booleans and value groups, guards, inputs that matter only when an earlier
+// boolean is 1), checked on every assignment of their atoms.
 #include <catch2/catch.hpp>
 
 #include <cstdint>
 #include <random>
 #include <vector>
 
+#include <hybrid/model/lower.hpp>
 #include <hybrid/strategy/pre.hpp>
+
+#include "legged/domain.hpp"
+#include "legged/load.hpp"
 
 // A namespace per file: the folder's tests build as one unit.
 namespace pre_test {
@@ -87,6 +92,39 @@ void forbids_exactly_the_failures(const ground_check& gc, const std::vector<std:
     }
 }
 } // namespace
+
+TEST_CASE("pre: the table of every legged check gives the check's answer on every input") {
+    // Balance reads each leg's cell only when the leg is grounded (read_when): the table
+    // copies those inputs' blocks from the canonical ones, which the check evaluates.
+    const auto in = legged::parse_instance(nlohmann::json::parse(R"({"domain": "legged", "width": 3, "height": 3,
+        "blocked": [[2, 2]], "legs": [[0, 0], [2, 0], [0, 2], [1, 2]], "cm": [1, 1], "goal": [1, 0],
+        "horizon": 2})"),
+                                           "3x3");
+    const auto g = hybrid::model::lower<legged::domain>(in);
+    hybrid::statistics stats;
+    stats.checks.resize(g.check_names.size());
+    hybrid::strategy::check_cache<legged::domain> cache(in, g, stats);
+    for (std::int32_t c = 0; c < static_cast<std::int32_t>(g.checks.size()); ++c) {
+        const auto& gc = g.checks[c];
+        const auto table = hybrid::strategy::precompute_table<legged::domain>(in, g, cache, c, 1u << 24, [] {});
+        std::vector<int> values(gc.inputs.size(), 0);
+        std::uint64_t failing = 0;
+        for (std::uint64_t k = 0; k < table.size(); ++k) {
+            const bool passes = hybrid::model::evaluate_check<legged::domain>(in, gc.kind, gc.object, values);
+            if (table[k] != passes) {
+                CAPTURE(c, k);
+                REQUIRE(table[k] == passes);
+            }
+            failing += !passes;
+            for (std::size_t i = values.size(); i-- > 0;) {
+                if (++values[i] < gc.inputs[i].domain()) break;
+                values[i] = 0;
+            }
+        }
+        CHECK(failing > 0);
+        CHECK(failing < table.size());
+    }
+}
 
 TEST_CASE("pre: the support clauses forbid exactly the failing inputs of random checks") {
     std::mt19937_64 rng(20261220);

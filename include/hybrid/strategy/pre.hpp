@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cassert>
 #include <chrono>
+#include <cstddef>
 #include <cstdint>
 #include <map>
 #include <vector>
@@ -65,27 +66,43 @@ std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const
     const auto t0 = clock::now();
     auto last = t0;
     std::uint64_t next = 0, stride = 1;
-    for (std::uint64_t k = 0; k < space; ++k) {
-        if (k == next) {
+    // The inputs from `tail` on always matter, and whether an input matters depends on
+    // earlier inputs only, so an input's canonical form keeps its tail. A block of the
+    // inputs that agree before the tail is therefore canonical as a whole, or a copy of
+    // the canonical block, which has a smaller key (digits set to 0) and is in the table
+    // already. Only the canonical inputs go to the check cache, and a check that reads
+    // no read_when input is one block.
+    std::size_t tail = values.size();
+    while (tail > 0 && gc.inputs[tail - 1].relevant_if < 0) --tail;
+    std::uint64_t block = 1;
+    for (std::size_t i = tail; i < values.size(); ++i) block *= static_cast<std::uint64_t>(gc.inputs[i].domain());
+    const auto advance = [&](std::size_t digits) { // the next tuple of values[0..digits), last fastest
+        for (std::size_t i = digits; i-- > 0;) {
+            if (++values[i] < gc.inputs[i].domain()) break;
+            values[i] = 0;
+        }
+    };
+    for (std::uint64_t k = 0; k < space;) {
+        if (k >= next) {
             check_limits();
             const auto now = clock::now();
             stride = now - last < std::chrono::milliseconds(1) ? std::min<std::uint64_t>(2 * stride, 4096) : 1;
             last = now;
             next = k + stride;
         }
-        // An input whose irrelevant parts are not all 0 gives what its canonical form
-        // gives, and that form has a smaller key (digits set to 0), so its result is in
-        // the table already: only the canonical inputs go to the check cache.
-        if (const std::uint64_t same = gc.canonical_key(values); same == k) {
-            table[k] = cache.feasible_canonical_untimed(c, k, values);
-        } else {
-            assert(same < k);
-            table[k] = table[same];
+        if (k % block == 0) { // the tail is all 0
+            if (const std::uint64_t same = gc.canonical_key(values); same != k) {
+                assert(same < k && same % block == 0);
+                std::copy_n(table.begin() + static_cast<std::ptrdiff_t>(same), block,
+                            table.begin() + static_cast<std::ptrdiff_t>(k));
+                k += block;
+                advance(tail);
+                continue;
+            }
         }
-        for (std::size_t i = values.size(); i-- > 0;) { // next tuple, last input fastest
-            if (++values[i] < gc.inputs[i].domain()) break;
-            values[i] = 0;
-        }
+        table[k] = cache.feasible_canonical_untimed(c, k, values);
+        ++k;
+        advance(values.size());
     }
     cache.add_time(c, std::chrono::duration<double>(clock::now() - t0).count());
     return table;
