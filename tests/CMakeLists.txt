@@ -11,7 +11,7 @@ set(hybrid_optimised_tests search_states reliability_planning_differential_legge
 # its own yet (Testing/Temporary/CTestCostData.txt), and the longest tests, started last,
 # left one core idle at the end of the run; these are their seconds, measured.
 set(hybrid_test_costs packaging_warehouse=65 examples_manipulation_plans=35 packaging_tools_self_contained=29
-    packaging_self_contained=35 reliability_planning_differential_legged=15 examples_legged_plans_slow=55
+    packaging_self_contained=35 reliability_planning_differential_legged=8 examples_legged_plans_slow=55
     search_states=50 examples_legged_plans=50 search_states_slow=33 examples_manipulation_plans_slow=12
     strategy_combinations_slow=27)
 # hybrid_test_cost(TEST) — gives TEST its COST from the list above (in TEST's directory).
