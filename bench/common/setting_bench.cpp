@@ -6,6 +6,8 @@
 //                    configurations that interleave a check run: it changes no other)
 //   implied_clauses  the domain's implied clauses in every state of the encoding
 //                    (only the domains with an `implied` hook: manipulation)
+//   warm_learnts     a Replan restart's fresh solver takes the old one's learnt
+//                    clauses of low lbd (it changes only Replan: the others never restart)
 // One line per instance, configuration, mode and seed:
 //   instance config mode seed plans off_s on_s off_conflicts on_conflicts
 // and a last line per configuration and mode with the geometric means of off_s/on_s
@@ -37,6 +39,8 @@ void set(hybrid::solve_options& opt, bool on) {
         opt.lift_nogoods = on;
     else if (setting == "implied_clauses")
         opt.implied_clauses = on;
+    else if (setting == "warm_learnts")
+        opt.warm_learnts = on;
     else
         opt.action_priority = on;
 }
@@ -53,9 +57,11 @@ void compare(const typename P::instance_type& in, const std::string& name, const
 
 int main(int argc, char** argv) {
     setting = argc > 1 ? argv[1] : "";
-    if (setting != "action_priority" && setting != "lift_nogoods" && setting != "implied_clauses") {
+    if (setting != "action_priority" && setting != "lift_nogoods" && setting != "implied_clauses" &&
+        setting != "warm_learnts") {
         std::fprintf(stderr,
-                     "usage: setting_bench action_priority|lift_nogoods|implied_clauses SEEDS TIMEOUT FILE...\n");
+                     "usage: setting_bench action_priority|lift_nogoods|implied_clauses|warm_learnts SEEDS TIMEOUT "
+                     "FILE...\n");
         return 2;
     }
     const auto args = bench::parse_off_on(argc - 1, argv + 1, "setting_bench SETTING");

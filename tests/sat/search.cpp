@@ -99,6 +99,48 @@ TEST_CASE("clauses added between solves", "[sat][search]") {
     }
 }
 
+TEST_CASE("a fresh solver of a grown formula takes the old one's learnt clauses up to an lbd", "[sat][search]") {
+    std::mt19937_64 rng(20261220);
+    std::size_t adopted = 0;
+    int unsat = 0;
+    for (int round = 0; round < 200; ++round) {
+        const int n = 12 + static_cast<int>(rng() % 3);
+        const clause_list f = random_formula(rng, n, 4 * n, 3, 3);
+        clause_list grown = f;
+        for (const auto& c : random_formula(rng, n, static_cast<int>(rng() % 6), 1, 3)) grown.push_back(c);
+        solver<> old;
+        load(old, f, n);
+        (void)old.solve();
+        const unsigned max_lbd = 1 + static_cast<unsigned>(round % 6);
+        std::size_t kept = 0;
+        for (clause_ref c : internals::learnts(old)) kept += internals::arena(old).lbd(c) <= max_lbd;
+        solver<> fresh;
+        load(fresh, grown, n);
+        const std::size_t before = internals::learnts(fresh).size();
+        fresh.adopt_learnts(old, max_lbd);
+        INFO("round " << round);
+        // Each one it keeps is one of old's clauses, so every model of f satisfies it.
+        const auto& arena = internals::arena(fresh);
+        REQUIRE(internals::learnts(fresh).size() - before <= kept);
+        for (std::size_t k = before; k < internals::learnts(fresh).size(); ++k) {
+            const clause_ref c = internals::learnts(fresh)[k];
+            REQUIRE(arena.lbd(c) <= max_lbd);
+            std::vector<lit> clause;
+            for (std::uint32_t i = 0; i < arena.size(c); ++i) clause.push_back(arena.literal(c, i));
+            for (std::uint32_t a = 0; a < (1u << n); ++a)
+                if (satisfies(f, a)) REQUIRE(satisfies(clause_list{clause}, a));
+            ++adopted;
+        }
+        const result r = fresh.solve();
+        REQUIRE(r == (brute_force_sat(grown, n) ? result::sat : result::unsat));
+        if (r == result::sat) REQUIRE(satisfies(grown, fresh.model()));
+        unsat += r == result::unsat;
+    }
+    CHECK(adopted > 20);
+    CHECK(unsat > 20);
+    CHECK(unsat < 180);
+}
+
 TEST_CASE("add_clause accepts duplicates, tautologies, and literals fixed at level 0", "[sat][search]") {
     solver<> s;
     CHECK(s.add_clause({L(1), L(1), L(-2), L(1)}));

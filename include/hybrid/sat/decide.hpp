@@ -38,6 +38,33 @@ template <class P> template <class Q> void solver<P>::adopt_phases(const solver<
     std::copy(from.phase_.begin(), from.phase_.begin() + static_cast<std::ptrdiff_t>(n), phase_.begin());
 }
 
+/// Requires: decision level 0 in both solvers.
+template <class P> template <class Q> void solver<P>::adopt_learnts(const solver<Q>& from, unsigned max_lbd) {
+    assert(from.decision_level() == 0);
+    backtrack(0);
+    std::vector<lit> c;
+    for (clause_ref r : from.learnts_) {
+        if (!okay_) return;
+        if (from.arena_.garbage(r) || from.arena_.lbd(r) > max_lbd) continue;
+        c.clear();
+        bool known = true;
+        for (std::uint32_t i = 0; i < from.arena_.size(r); ++i) {
+            const lit l = from.arena_.literal(r, i);
+            known = known && l.variable() < num_vars();
+            c.push_back(l);
+        }
+        if (!known || !normalise_at_root(c)) continue; // a variable this solver lacks, or satisfied
+        if (c.empty()) {
+            okay_ = false;
+        } else if (c.size() == 1) {
+            assign(c[0], reason_none);
+            okay_ = propagate_units();
+        } else {
+            attach(c, true, from.arena_.lbd(r));
+        }
+    }
+}
+
 template <class P> void solver<P>::raise_activity(var v, double a) {
     assert(decision_level() == 0);
     if (activity_[v] >= a) return;

@@ -82,6 +82,10 @@ public:
     /// clauses: a fresh solver of the same encoding then first tries the assignment
     /// `from` last had. Between solves (decide.hpp).
     template <class Q> void adopt_phases(const solver<Q>& from);
+    /// Adds the learnt arena clauses of `from` with lbd <= max_lbd (over variables both
+    /// have) as learnt clauses. Requires that this solver's formula implies `from`'s, as
+    /// a fresh solver of a formula that only grew does. Between solves (decide.hpp).
+    template <class Q> void adopt_learnts(const solver<Q>& from, unsigned max_lbd);
     /// Raises v's activity to at least `a` (a prior for the decision order). Between solves.
     void raise_activity(var v, double a);
 

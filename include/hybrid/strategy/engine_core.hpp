@@ -248,13 +248,17 @@ private:
     }
 
     /// A restart: a fresh solver at makespan n with everything kept (build); with
-    /// warm restarts, it takes the old one's saved phases, not its clauses.
+    /// warm restarts, it takes the old one's saved phases and, with warm learnts, its
+    /// learnt clauses of the core and tier-2 lbd: every clause of the old formula is in
+    /// the new one (the restart adds Replan's constraints and blocks the same plans), so
+    /// they hold there.
     void restart(int n) {
         collect_propagator_counts();                  // the fresh propagator counts from zero
         auto old_propagator = std::move(propagator_); // the old solver points to it
         auto old = std::move(solver_);
         build(n);
         if (opt_.warm_restarts) solver_->adopt_phases(*old);
+        if (opt_.warm_restarts && opt_.warm_learnts) solver_->adopt_learnts(*old, old->settings().tier2_lbd);
     }
 
     std::size_t product_from() const { return opt_.product_encoding ? encode::product_threshold : encode::ladder_only; }

@@ -58,6 +58,10 @@ struct solve_options {
     /// first tries the refuted candidate's assignment), not its clauses: the same
     /// plans; false starts each search cold, as a new planner call would.
     bool warm_restarts = true;
+    /// With warm restarts, the fresh solver also takes the old one's learnt clauses of
+    /// lbd <= sat::config::tier2_lbd: the old formula implies them, and the new one
+    /// holds all of the old one, so the same plans; false keeps only the phases.
+    bool warm_learnts = true;
     /// The SAT encoding's at-most-one over many literals (a functional fluent's values,
     /// an action group) by the product encoding, not the ladder (encode/cardinality.hpp):
     /// the same plans, fewer variables; false gives the ladder everywhere.
