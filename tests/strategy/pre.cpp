@@ -71,7 +71,8 @@ void forbids_exactly_the_failures(const ground_check& gc, const std::vector<std:
             for (std::size_t g = 0; g < gc.guards.size(); ++g) atom[g] = (guard_bits >> g) & 1u;
             for (std::size_t i = 0; i < gc.inputs.size(); ++i) {
                 const auto& x = gc.inputs[i];
-                atom[static_cast<std::size_t>(x.size == 0 ? x.first : x.first + values[i])] = x.size != 0 || values[i] == 1;
+                atom[static_cast<std::size_t>(x.size == 0 ? x.first : x.first + values[i])] =
+                    x.size != 0 || values[i] == 1;
             }
             const auto holds = [&](literal l) { return atom[static_cast<std::size_t>(l.index)] != l.negated; };
             bool guarded = true;
