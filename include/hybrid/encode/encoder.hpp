@@ -16,6 +16,7 @@
 // clauses: the same models).
 #include <algorithm>
 #include <cstdint>
+#include <limits>
 #include <map>
 #include <span>
 #include <vector>
@@ -62,12 +63,14 @@ public:
     sat::var action_var(int t, std::int32_t a) const { return action_base_[t] + a; }
     sat::lit state_lit(int t, model::literal l) const { return sat::lit::make(state_var(t, l.index), l.negated); }
 
-    /// Grows the formula to states 0..n and steps 0..n-1.
-    template <clause_sink S> void extend_to(S& s, int n) {
+    /// Grows the formula to states 0..n and steps 0..n-1. `expected`: the makespan the
+    /// formula will grow to, when larger than n (the sink then makes room for it once).
+    template <clause_sink S> void extend_to(S& s, int n, int expected = 0) {
         if (state_base_.empty()) add_state(s, 0);
         while (steps() < n) {
             add_state(s, steps() + 1);
             add_step(s, steps());
+            if (steps() == 1) reserve_for(s, std::max(n, expected));
         }
     }
 
@@ -117,6 +120,20 @@ public:
     }
 
 private:
+    /// Once state 1 and step 0 are encoded: room in the sink for makespan n, each
+    /// further step taking as many variables as the first (an estimate, with an
+    /// eighth to spare for what the caller adds per state).
+    template <clause_sink S> void reserve_for(S& s, int n) {
+        if constexpr (requires(sat::var v) {
+                          s.reserve_capacity(v);
+                          { s.num_vars() } -> std::convertible_to<sat::var>;
+                      }) {
+            const std::int64_t per_step = s.num_vars() - state_base_[1];
+            const std::int64_t room = (state_base_[1] + per_step * n) * 9 / 8;
+            if (room <= std::numeric_limits<sat::var>::max()) s.reserve_capacity(static_cast<sat::var>(room));
+        }
+    }
+
     template <clause_sink S> sat::var fresh_block(S& s, std::int32_t n) {
         sat::var first = s.new_var();
         for (std::int32_t k = 1; k < n; ++k) s.new_var();

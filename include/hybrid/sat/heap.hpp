@@ -17,6 +17,10 @@ public:
     bool contains(var v) const { return static_cast<std::size_t>(v) < position_.size() && position_[v] >= 0; }
     var top() const { return heap_.front(); }
 
+    void reserve(var n) {
+        heap_.reserve(static_cast<std::size_t>(n));
+        position_.reserve(static_cast<std::size_t>(n));
+    }
     void grow(var n) {
         if (static_cast<std::size_t>(n) > position_.size()) position_.resize(n, -1);
     }

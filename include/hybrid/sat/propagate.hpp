@@ -72,6 +72,19 @@ template <class P> void solver<P>::reserve_vars(var n) {
     while (num_vars() < n) new_var();
 }
 
+template <class P> void solver<P>::reserve_capacity(var n) {
+    const auto vars = static_cast<std::size_t>(n), codes = 2 * vars;
+    vars_.reserve(vars);
+    values_.reserve(codes);
+    watches_.reserve(codes);
+    seen_.reserve(vars);
+    observed_.reserve(vars);
+    phase_.reserve(vars);
+    activity_.reserve(vars);
+    level_stamp_.reserve(vars + 1);
+    order_.reserve(n);
+}
+
 template <class P> bool solver<P>::normalise_at_root(std::vector<lit>& literals) const {
     std::sort(literals.begin(), literals.end());
     std::size_t j = 0;

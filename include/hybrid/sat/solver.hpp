@@ -68,6 +68,9 @@ public:
     // --- problem specification (propagate.hpp) ------------------------------------------------
     var new_var();            // a fresh variable, the next index
     void reserve_vars(var n); // make sure variables 0..n-1 exist
+    /// Room for n variables in every per-variable array, allocated once (an encoding that
+    /// knows its size spares the doubling copies and the page faults of their growth).
+    void reserve_capacity(var n);
     var num_vars() const { return static_cast<var>(vars_.size()); }
     bool add_clause(std::span<const lit> literals); // between solves; false once the formula is unsat
     bool add_clause(std::initializer_list<lit> literals) {

@@ -96,7 +96,7 @@ public:
         }
         encode::encoder enc(*g_, bounds(), product_from(), opt_.implied_clauses);
         for (int t = 0; t <= n; ++t) {
-            enc.extend_to(buf, t);
+            enc.extend_to(buf, t, n);
             add_state_constraints(buf, enc, t, false);
         }
         enc.add_goal(buf, n);
@@ -272,7 +272,7 @@ private:
 
     void grow(int n) {
         for (int t = states_; t <= n; ++t) {
-            encoder_->extend_to(*solver_, t);
+            encoder_->extend_to(*solver_, t, n);
             if (t > 0 && opt_.action_priority) prioritise_actions(t - 1);
             add_state_constraints(*solver_, *encoder_, t, true);
             if constexpr (Interleaves) propagator_->add_state(*solver_, *encoder_, t);
