@@ -11,6 +11,7 @@
 // whole clauses, each a header and at least three literals; total_words() <= max_words,
 // so that every reference is below the binary-reason flag of watch.hpp; wasted_words()
 // is the number of words of the clauses marked garbage.
+#include <algorithm>
 #include <bit>
 #include <cassert>
 #include <cstdint>
@@ -42,6 +43,9 @@ public:
     /// The arena never grows beyond this many words: a reason word (watch.hpp) holds either
     /// a clause_ref or a literal under the top bit, so every reference stays below 2^31.
     static constexpr std::size_t max_words = std::size_t{1} << 31;
+
+    /// Room for `words` words (headers and literals) without reallocating.
+    void reserve(std::size_t words) { words_.reserve(std::min(words, max_words)); }
 
     /// Requires: literals.size() >= 3 (binary clauses live in the watch lists); lbd <= max_lbd;
     ///           the clause fits below max_words.

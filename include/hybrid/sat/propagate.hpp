@@ -83,6 +83,8 @@ template <class P> void solver<P>::reserve_capacity(var n) {
     activity_.reserve(vars);
     level_stamp_.reserve(vars + 1);
     order_.reserve(n);
+    // The clauses so far, of the variables so far, foretell those of the rest.
+    if (num_vars() > 0) arena_.reserve(arena_.total_words() * vars / static_cast<std::size_t>(num_vars()));
 }
 
 template <class P> bool solver<P>::normalise_at_root(std::vector<lit>& literals) const {

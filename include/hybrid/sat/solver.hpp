@@ -71,6 +71,7 @@ public:
     /// Room for n variables in every per-variable array, allocated once (an encoding that
     /// knows its size spares the doubling copies and the page faults of their growth).
     void reserve_capacity(var n);
+    var var_capacity() const { return static_cast<var>(vars_.capacity()); } // variables with room made
     var num_vars() const { return static_cast<var>(vars_.size()); }
     bool add_clause(std::span<const lit> literals); // between solves; false once the formula is unsat
     bool add_clause(std::initializer_list<lit> literals) {
