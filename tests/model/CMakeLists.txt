@@ -1,1 +1,1 @@
-hybrid_add_tests(model ground.cpp lower.cpp simulate.cpp validate.cpp explore.cpp)
+hybrid_add_tests(model ground.cpp lower.cpp simulate.cpp validate.cpp explore.cpp reachability.cpp)

@@ -19,6 +19,7 @@
 #include <climits>
 #include <cstdint>
 #include <deque>
+#include <utility>
 #include <vector>
 
 #include "ground.hpp"
@@ -80,29 +81,65 @@ inline reachability analyse_reachability(const ground_problem& g) {
     std::vector<std::vector<std::int32_t>> effects_of(g.num_actions);
     for (std::size_t e = 0; e < g.effects.size(); ++e)
         effects_of[g.effects[e].action].push_back(static_cast<std::int32_t>(e));
-    for (int level = 0;; ++level) {
-        std::vector<std::int32_t> fresh;
+    // An action is looked at again only in a level where a variable it reads (in its
+    // own preconditions or its effects' conditions) gained a value, since only then
+    // can its verdict change: each level costs the actions it touches, not all of them.
+    std::vector<std::vector<std::int32_t>> readers(nx);
+    {
+        std::vector<std::int32_t> read;
         for (std::int32_t a = 0; a < g.num_actions; ++a) {
+            read.clear();
+            for (const auto& c : pre[a])
+                for (const auto& t : c) read.push_back(t.var);
+            for (auto e : effects_of[a])
+                for (literal l : g.effects[e].conditions) read.push_back(vars.test(l).var);
+            std::sort(read.begin(), read.end());
+            read.erase(std::unique(read.begin(), read.end()), read.end());
+            for (auto x : read) readers[x].push_back(a);
+        }
+    }
+    std::vector<char> applicable(g.num_actions, 0), fired(g.effects.size(), 0), queued(g.num_actions, 1);
+    std::vector<std::int32_t> todo(g.num_actions); // level 0 looks at every action
+    for (std::int32_t a = 0; a < g.num_actions; ++a) todo[a] = a;
+    std::vector<std::pair<std::int32_t, std::int32_t>> fresh; // (variable, fact) first reached next level
+    for (int level = 0; !todo.empty(); ++level) {
+        fresh.clear();
+        for (auto a : todo) {
+            queued[a] = 0;
             if (!g.enabled[a] || effects_of[a].empty()) continue;
-            bool ok = true;
-            for (const auto& c : pre[a]) {
-                bool any = false;
-                for (const auto& t : c) any = any || possible(t, level);
-                if (!(ok = any)) break;
+            if (!applicable[a]) {
+                bool ok = true;
+                for (const auto& c : pre[a]) {
+                    bool any = false;
+                    for (const auto& t : c) any = any || possible(t, level);
+                    if (!(ok = any)) break;
+                }
+                if (!ok) continue;
+                applicable[a] = 1;
             }
-            if (!ok) continue;
             for (auto e : effects_of[a]) {
+                if (fired[e]) continue;
                 const auto& eff = g.effects[e];
                 bool fires = true;
                 for (literal l : eff.conditions) fires = fires && possible(vars.test(l), level);
+                if (!fires) continue;
+                fired[e] = 1; // its conditions stay possible: nothing new later
                 auto t = vars.test(eff.target);
-                if (!fires || !t.eq) continue; // a group atom made false is refused by the encoder
+                if (!t.eq) continue; // a group atom made false is refused by the encoder
                 std::int32_t f = vars.fact(t.var, t.value);
-                if (r.earliest[f] == unreachable) fresh.push_back(f);
+                if (r.earliest[f] == unreachable) fresh.emplace_back(t.var, f);
             }
         }
-        if (fresh.empty()) break;
-        for (auto f : fresh) r.earliest[f] = std::min(r.earliest[f], level + 1);
+        todo.clear();
+        for (auto [x, f] : fresh) {
+            if (r.earliest[f] != unreachable) continue; // reached twice in this level
+            r.earliest[f] = level + 1;
+            for (auto a : readers[x])
+                if (!queued[a]) {
+                    queued[a] = 1;
+                    todo.push_back(a);
+                }
+        }
     }
 
     // Backward: per variable, the distance to its goal values in its projection.
