@@ -1,7 +1,9 @@
-// model/reachability: the forward levels of analyse_reachability, which looks again only
-// at the actions that read a variable that gained a value, equal those of the plain
-// relaxed planning graph, which looks at every action in every level (written here
-// as the reference), on the benchmark instances and on random ground problems.
+// model/reachability: the bounds of analyse_reachability equal those of the plain
+// algorithms, written here as the reference, on the benchmark instances and on random
+// ground problems: its forward levels (it looks again only at the actions that read a
+// variable that gained a value) those of the relaxed planning graph that looks at every
+// action in every level; its distances to the goal (an unrestricted effect is one flag)
+// those of a breadth-first search over every edge of each variable's projection.
 #include <catch2/catch.hpp>
 
 #include <filesystem>
@@ -53,6 +55,72 @@ std::vector<int> plain_levels(const model::ground_problem& g) {
     }
 }
 
+/// The distance of every fact to the goal in its variable's projection, every edge
+/// u -> v listed: an effect that sets x = v from any u that the clauses over x alone allow.
+std::vector<int> plain_distances(const model::ground_problem& g) {
+    const model::state_variables vars(g);
+    const auto pre = model::detail::own_preconditions(g, vars);
+    std::vector<int> to_goal(vars.num_facts(), model::unreachable);
+    auto satisfies = [](std::int32_t u, const std::vector<model::var_test>& clause) {
+        for (const auto& c : clause)
+            if ((u == c.value) == c.eq) return true;
+        return false;
+    };
+    auto over = [](std::int32_t x, const std::vector<model::var_test>& clause) {
+        for (const auto& c : clause)
+            if (c.var != x) return false;
+        return true;
+    };
+    for (std::int32_t x = 0; x < vars.size(); ++x) {
+        std::vector<std::vector<char>> edge(vars.domain(x), std::vector<char>(vars.domain(x), 0)); // [u][v]
+        for (const auto& eff : g.effects) {
+            const auto t = vars.test(eff.target);
+            if (!g.enabled[eff.action] || !t.eq || t.var != x) continue;
+            std::vector<std::vector<model::var_test>> clauses = pre[eff.action];
+            for (model::literal l : eff.conditions) clauses.push_back({vars.test(l)});
+            for (std::int32_t u = 0; u < vars.domain(x); ++u) {
+                bool ok = u != t.value;
+                for (const auto& c : clauses) ok = ok && (!over(x, c) || satisfies(u, c));
+                if (ok) edge[u][t.value] = 1;
+            }
+        }
+        std::vector<std::int32_t> frontier;
+        for (std::int32_t v = 0; v < vars.domain(x); ++v) {
+            bool goal = true;
+            for (const auto& c : g.goal) {
+                std::vector<model::var_test> tests;
+                for (model::literal l : c) tests.push_back(vars.test(l));
+                goal = goal && (tests.empty() || !over(x, tests) || satisfies(v, tests));
+            }
+            if (goal) {
+                to_goal[vars.fact(x, v)] = 0;
+                frontier.push_back(v);
+            }
+        }
+        for (int d = 1; !frontier.empty(); ++d) {
+            std::vector<std::int32_t> next;
+            for (std::int32_t u = 0; u < vars.domain(x); ++u) {
+                if (to_goal[vars.fact(x, u)] != model::unreachable) continue;
+                for (auto v : frontier)
+                    if (edge[u][v]) {
+                        to_goal[vars.fact(x, u)] = d;
+                        next.push_back(u);
+                        break;
+                    }
+            }
+            frontier = std::move(next);
+        }
+    }
+    return to_goal;
+}
+
+/// Both bounds of g against the plain algorithms.
+void check_bounds(const model::ground_problem& g) {
+    const auto r = model::analyse_reachability(g);
+    CHECK(r.earliest == plain_levels(g));
+    CHECK(r.to_goal == plain_distances(g));
+}
+
 std::vector<std::filesystem::path> instances(const char* domain, const char* prefix) {
     std::vector<std::filesystem::path> files;
     for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(HYBRID_SOURCE_DIR) / "examples" /
@@ -64,14 +132,13 @@ std::vector<std::filesystem::path> instances(const char* domain, const char* pre
 
 } // namespace
 
-TEST_CASE("model/reachability: the forward levels are the relaxed planning graph's") {
+TEST_CASE("model/reachability: the bounds are those of the plain algorithms") {
     SECTION("legged") {
         const auto files = instances("legged", "ll-");
         REQUIRE(!files.empty());
         for (const auto& f : files) {
             CAPTURE(f);
-            const auto g = model::lower<legged::domain>(legged::load_instance(f.string()));
-            CHECK(model::analyse_reachability(g).earliest == plain_levels(g));
+            check_bounds(model::lower<legged::domain>(legged::load_instance(f.string())));
         }
     }
     SECTION("manipulation") {
@@ -79,8 +146,7 @@ TEST_CASE("model/reachability: the forward levels are the relaxed planning graph
         REQUIRE(!files.empty());
         for (const auto& f : files) {
             CAPTURE(f);
-            const auto g = model::lower<manipulation::domain>(manipulation::load_instance(f.string()));
-            CHECK(model::analyse_reachability(g).earliest == plain_levels(g));
+            check_bounds(model::lower<manipulation::domain>(manipulation::load_instance(f.string())));
         }
     }
     SECTION("random ground problems") {
@@ -88,8 +154,8 @@ TEST_CASE("model/reachability: the forward levels are the relaxed planning graph
         for (std::uint32_t seed = 1; seed <= 1000; ++seed) {
             CAPTURE(seed);
             const auto g = model::lower<random_domain::domain>(random_domain::random_instance(seed));
+            check_bounds(g);
             const auto levels = plain_levels(g);
-            CHECK(model::analyse_reachability(g).earliest == levels);
             int top = 0;
             for (int l : levels)
                 if (l != model::unreachable) top = std::max(top, l);

@@ -163,51 +163,71 @@ inline reachability analyse_reachability(const ground_problem& g) {
             if (!sat) goal_ok[x][v] = 0;
         }
     }
-    // Edges u -> v of x's projection, stored reversed for the backward search.
+    // Edges u -> v of x's projection, stored reversed for the backward search. An
+    // effect that no clause over x alone restricts reaches its value from every other
+    // value: a flag (from_any) instead of the whole domain as a list.
     std::vector<std::vector<std::vector<std::int32_t>>> into(nx);
-    for (std::int32_t x = 0; x < nx; ++x) into[x].resize(vars.domain(x));
-    std::vector<char> allowed;
+    std::vector<std::vector<char>> from_any(nx);
+    for (std::int32_t x = 0; x < nx; ++x) {
+        into[x].resize(vars.domain(x));
+        from_any[x].assign(vars.domain(x), 0);
+    }
+    std::vector<char> allowed, satisfied;
     for (const auto& eff : g.effects) {
         if (!g.enabled[eff.action]) continue;
         auto t = vars.test(eff.target);
         if (!t.eq) continue;
-        const std::int32_t x = t.var;
-        allowed.assign(vars.domain(x), 1);
+        const std::int32_t x = t.var, domain = vars.domain(x);
+        bool restricted = false;
+        // allowed &= the values of x that satisfy the clause, when it is over x alone.
         auto restrict_by = [&](const std::vector<var_test>& clause) {
-            for (const auto& c : clause)
+            int negative = -1; // the one value a negative test excludes; -2: two different ones
+            for (const auto& c : clause) {
                 if (c.var != x) return; // a literal on another variable may hold: relaxed
-            for (std::int32_t u = 0; u < vars.domain(x); ++u) {
-                bool sat = false;
-                for (const auto& c : clause) sat = sat || ((u == c.value) == c.eq);
-                if (!sat) allowed[u] = 0;
+                if (!c.eq) negative = negative == -1 || negative == c.value ? c.value : -2;
             }
+            if (negative == -2) return; // x != a or x != b: every value satisfies it
+            if (!restricted) allowed.assign(domain, 1);
+            restricted = true;
+            satisfied.assign(domain, negative >= 0 ? 1 : 0);
+            if (negative >= 0) satisfied[negative] = 0;
+            for (const auto& c : clause)
+                if (c.eq) satisfied[c.value] = 1;
+            for (std::int32_t u = 0; u < domain; ++u) allowed[u] &= satisfied[u]; // 0/1 bytes: vectorised
         };
         for (const auto& c : pre[eff.action]) restrict_by(c);
         for (literal l : eff.conditions) restrict_by({vars.test(l)});
-        for (std::int32_t u = 0; u < vars.domain(x); ++u)
+        if (!restricted) {
+            from_any[x][t.value] = 1;
+            continue;
+        }
+        for (std::int32_t u = 0; u < domain; ++u)
             if (allowed[u] && u != t.value) into[x][t.value].push_back(u);
     }
     for (std::int32_t x = 0; x < nx; ++x) {
         auto& in = into[x];
-        for (auto& sources : in) {
-            std::sort(sources.begin(), sources.end());
-            sources.erase(std::unique(sources.begin(), sources.end()), sources.end());
-        }
         std::deque<std::int32_t> queue;
         for (std::int32_t v = 0; v < vars.domain(x); ++v)
             if (goal_ok[x][v]) {
                 r.to_goal[vars.fact(x, v)] = 0;
                 queue.push_back(v);
             }
+        bool all_reached = false; // once a value is reached from any other, all are
+        auto reach = [&](std::int32_t u, int d) {
+            std::int32_t f = vars.fact(x, u);
+            if (r.to_goal[f] != unreachable) return;
+            r.to_goal[f] = d;
+            queue.push_back(u);
+        };
         while (!queue.empty()) {
             std::int32_t v = queue.front();
             queue.pop_front();
-            for (auto u : in[v]) {
-                std::int32_t f = vars.fact(x, u);
-                if (r.to_goal[f] != unreachable) continue;
-                r.to_goal[f] = r.to_goal[vars.fact(x, v)] + 1;
-                queue.push_back(u);
+            const int d = r.to_goal[vars.fact(x, v)] + 1;
+            if (from_any[x][v] && !all_reached) {
+                all_reached = true;
+                for (std::int32_t u = 0; u < vars.domain(x); ++u) reach(u, d);
             }
+            for (auto u : in[v]) reach(u, d);
         }
     }
     return r;
