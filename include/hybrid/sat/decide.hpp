@@ -72,6 +72,19 @@ template <class P> void solver<P>::raise_activity(var v, double a) {
     if (order_.contains(v)) order_.increased(v, activity_);
 }
 
+/// Requires: decision level 0, so that the trail holds exactly the fixed variables.
+/// A variable fixed at level 0 stays assigned for good, yet pick_branch would pop it
+/// from the heap at the cost of a sift: MiniSat's rebuildOrderHeap drops such variables
+/// once there are many (here: an eighth of the heap fixed since the last time; an
+/// encoding's units fix thousands before the first decision).
+template <class P> void solver<P>::drop_fixed_from_order() {
+    assert(decision_level() == 0);
+    const std::size_t fixed = trail_.size();
+    if (fixed - fixed_at_cleanup_ <= order_.size() / 8) return;
+    order_.remove_if([&](var v) { return values_[lit::positive(v).code] != 0; }, activity_);
+    fixed_at_cleanup_ = fixed;
+}
+
 template <class P> lit solver<P>::pick_branch() {
     while (!order_.empty()) {
         const var v = order_.pop(activity_);

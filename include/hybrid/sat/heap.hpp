@@ -42,6 +42,17 @@ public:
         if (heap_.size() > 1) sift_down(0, activity);
         return v;
     }
+    /// Drops the variables for which gone(v) holds; the others keep their activities' order.
+    template <class Gone> void remove_if(Gone gone, const std::vector<double>& activity) {
+        std::size_t kept = 0;
+        for (var v : heap_)
+            if (gone(v))
+                position_[v] = -1;
+            else
+                heap_[kept++] = v;
+        heap_.resize(kept);
+        for (std::size_t i = 0; i < kept; ++i) sift_up(static_cast<int>(i), activity); // heapify, top-down
+    }
     /// The heap property, for tests.
     bool valid(const std::vector<double>& activity) const {
         for (std::size_t i = 1; i < heap_.size(); ++i)

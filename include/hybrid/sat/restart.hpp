@@ -58,6 +58,7 @@ template <class P> inline bool solver<P>::restart_due() const {
 
 template <class P> void solver<P>::restart() {
     backtrack(0);
+    drop_fixed_from_order();
     ++stats_.restarts;
     conflicts_since_restart_ = 0;
     if (config_.restarts == restart_policy::luby)

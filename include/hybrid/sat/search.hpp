@@ -34,6 +34,7 @@ template <class P> result solver<P>::solve(std::span<const lit> assumptions) {
     result r = result::unsat;
     if (okay_) {
         backtrack(0);
+        drop_fixed_from_order();
         init_restarts();
         r = search();
     }

@@ -184,11 +184,13 @@ private:
     void learn(unsigned lbd); // store learnt_clause_ and assert its first literal
 
     // --- decisions (decide.hpp) ----------------------------------------------------------------
-    var_heap order_;                  // unassigned variables by activity
-    std::vector<double> activity_;    // per variable: EVSIDS activity
-    double var_increment_ = 1;        // added to a bumped variable's activity
-    std::vector<std::uint8_t> phase_; // per variable: 1 = negated (the saved or default phase)
-    double clause_increment_ = 1;     // added to a bumped learnt clause's activity
+    var_heap order_;                   // unassigned variables by activity
+    std::vector<double> activity_;     // per variable: EVSIDS activity
+    double var_increment_ = 1;         // added to a bumped variable's activity
+    std::vector<std::uint8_t> phase_;  // per variable: 1 = negated (the saved or default phase)
+    double clause_increment_ = 1;      // added to a bumped learnt clause's activity
+    std::size_t fixed_at_cleanup_ = 0; // variables fixed at level 0 when order_ last dropped them
+    void drop_fixed_from_order();      // at level 0
     void bump_var(var v);
     void bump_clause(clause_ref c);
     void decay_activities();
