@@ -43,4 +43,37 @@ TEST_CASE("the heap pops variables by decreasing activity and follows increases"
     }
 }
 
+TEST_CASE("appended variables come out as inserted ones, less those removed first", "[sat][heap]") {
+    std::mt19937_64 rng(5);
+    for (int round = 0; round < 50; ++round) {
+        const int n = 1 + static_cast<int>(rng() % 200);
+        std::vector<double> activity(n);
+        for (var v = 0; v < n; ++v) activity[v] = static_cast<double>(rng() % 1000) + v * 1e-6; // distinct
+        std::vector<char> gone(n);
+        for (auto& g : gone) g = rng() % 3 == 0;
+        var_heap inserted, appended;
+        for (var v = 0; v < n; ++v) {
+            inserted.insert(v, activity);
+            appended.append(v);
+            REQUIRE(appended.contains(v));
+        }
+        REQUIRE(appended.size() == inserted.size());
+        if (round % 2) { // removal before the order is restored, and after
+            appended.remove_if([&](var v) { return gone[v] != 0; }, activity);
+            inserted.remove_if([&](var v) { return gone[v] != 0; }, activity);
+            REQUIRE(appended.valid(activity));
+            REQUIRE(inserted.valid(activity));
+        }
+        const var v = static_cast<var>(rng() % static_cast<unsigned>(n));
+        activity[v] += 300; // an increase restores the order first
+        if (appended.contains(v)) appended.increased(v, activity);
+        if (inserted.contains(v)) inserted.increased(v, activity);
+        while (!inserted.empty()) {
+            REQUIRE_FALSE(appended.empty());
+            REQUIRE(appended.pop(activity) == inserted.pop(activity)); // distinct activities: one order
+        }
+        REQUIRE(appended.empty());
+    }
+}
+
 } // namespace heap_test

@@ -3,6 +3,7 @@
 // bumped variable can move up in O(log n) (MiniSat's Heap / VarOrderLt). The activities
 // live in the solver and are passed in, so the heap holds no pointer that a move of the
 // solver would invalidate.
+#include <cassert>
 #include <cstdint>
 #include <vector>
 
@@ -15,7 +16,10 @@ public:
     bool empty() const { return heap_.empty(); }
     std::size_t size() const { return heap_.size(); }
     bool contains(var v) const { return static_cast<std::size_t>(v) < position_.size() && position_[v] >= 0; }
-    var top() const { return heap_.front(); }
+    var top() const {
+        assert(ordered_ == heap_.size());
+        return heap_.front();
+    }
 
     void reserve(var n) {
         heap_.reserve(static_cast<std::size_t>(n));
@@ -25,20 +29,32 @@ public:
         if (static_cast<std::size_t>(n) > position_.size()) position_.resize(n, -1);
     }
     void insert(var v, const std::vector<double>& activity) {
+        restore(activity);
+        append(v);
+        restore(activity);
+    }
+    /// Adds v at the end, out of order (a new variable: an encoding adds thousands before
+    /// the first decision). The next operation that needs the order sifts the appended
+    /// ones up in turn, as insert would have; remove_if first drops those gone by then.
+    void append(var v) {
         grow(v + 1);
         if (position_[v] >= 0) return;
         position_[v] = static_cast<int>(heap_.size());
         heap_.push_back(v);
-        sift_up(position_[v], activity);
     }
     /// Restores the order after activity[v] increased.
-    void increased(var v, const std::vector<double>& activity) { sift_up(position_[v], activity); }
+    void increased(var v, const std::vector<double>& activity) {
+        restore(activity);
+        sift_up(position_[v], activity);
+    }
     var pop(const std::vector<double>& activity) {
+        restore(activity);
         const var v = heap_.front();
         heap_.front() = heap_.back();
         position_[heap_.front()] = 0;
         position_[v] = -1;
         heap_.pop_back();
+        ordered_ = heap_.size();
         if (heap_.size() > 1) sift_down(0, activity);
         return v;
     }
@@ -51,7 +67,8 @@ public:
             else
                 heap_[kept++] = v;
         heap_.resize(kept);
-        for (std::size_t i = 0; i < kept; ++i) sift_up(static_cast<int>(i), activity); // heapify, top-down
+        ordered_ = 0;
+        restore(activity); // heapify, top-down
     }
     /// The heap property, for tests.
     bool valid(const std::vector<double>& activity) const {
@@ -61,6 +78,9 @@ public:
     }
 
 private:
+    void restore(const std::vector<double>& activity) {
+        for (; ordered_ < heap_.size(); ++ordered_) sift_up(static_cast<int>(ordered_), activity);
+    }
     void sift_up(int i, const std::vector<double>& activity) {
         const var v = heap_[i];
         while (i > 0) {
@@ -91,6 +111,7 @@ private:
 
     std::vector<var> heap_;     // heap_[0] has the highest activity
     std::vector<int> position_; // index of a variable in heap_, -1 when absent
+    std::size_t ordered_ = 0;   // heap_[0, ordered_) is a heap; the rest was appended since
 };
 
 } // namespace hybrid::sat

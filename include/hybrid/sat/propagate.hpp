@@ -64,7 +64,7 @@ template <class P> var solver<P>::new_var() {
                                   0x1p-53 * 1e-5
                             : 0.0);
     level_stamp_.resize(vars_.size() + 1, 0);
-    order_.insert(v, activity_);
+    order_.append(v);
     return v;
 }
 
