@@ -121,33 +121,25 @@ void check_bounds(const model::ground_problem& g) {
     CHECK(r.to_goal == plain_distances(g));
 }
 
-std::vector<std::filesystem::path> instances(const char* domain, const char* prefix) {
-    std::vector<std::filesystem::path> files;
+/// Both bounds on every public instance of a domain (the files DOMAIN/instances/PREFIX*.json).
+template <class D, class Load> void check_instances(const char* domain, const char* prefix, Load load) {
+    int files = 0;
     for (const auto& e : std::filesystem::directory_iterator(std::filesystem::path(HYBRID_SOURCE_DIR) / "examples" /
                                                              domain / "instances"))
-        if (e.path().extension() == ".json" && e.path().filename().string().starts_with(prefix))
-            files.push_back(e.path());
-    return files;
+        if (e.path().extension() == ".json" && e.path().filename().string().starts_with(prefix)) {
+            CAPTURE(e.path());
+            check_bounds(model::lower<D>(load(e.path().string())));
+            ++files;
+        }
+    CHECK(files > 0);
 }
 
 } // namespace
 
 TEST_CASE("model/reachability: the bounds are those of the plain algorithms") {
-    SECTION("legged") {
-        const auto files = instances("legged", "ll-");
-        REQUIRE(!files.empty());
-        for (const auto& f : files) {
-            CAPTURE(f);
-            check_bounds(model::lower<legged::domain>(legged::load_instance(f.string())));
-        }
-    }
+    SECTION("legged") { check_instances<legged::domain>("legged", "ll-", legged::load_instance); }
     SECTION("manipulation") {
-        const auto files = instances("manipulation", "rm-");
-        REQUIRE(!files.empty());
-        for (const auto& f : files) {
-            CAPTURE(f);
-            check_bounds(model::lower<manipulation::domain>(manipulation::load_instance(f.string())));
-        }
+        check_instances<manipulation::domain>("manipulation", "rm-", manipulation::load_instance);
     }
     SECTION("random ground problems") {
         int deep = 0; // problems whose graph has more than two levels: not all reached at once
