@@ -29,9 +29,8 @@ public:
         if (static_cast<std::size_t>(n) > position_.size()) position_.resize(n, -1);
     }
     void insert(var v, const std::vector<double>& activity) {
-        restore(activity);
         append(v);
-        restore(activity);
+        restore(activity); // sifts those appended before v first, then v
     }
     /// Adds v at the end, out of order (a new variable: an encoding adds thousands before
     /// the first decision). The next operation that needs the order sifts the appended
