@@ -40,7 +40,7 @@ public:
     template <class Solver> void add_state(Solver& s, const encode::encoder& enc, int t) {
         // The watchers follow the solver's variables: room for all the encoding will have.
         if constexpr (requires { s.var_capacity(); })
-            watchers_.reserve(std::max(watchers_.capacity(), static_cast<std::size_t>(s.var_capacity())));
+            watchers_.reserve(static_cast<std::size_t>(s.var_capacity())); // never shrinks
         for (std::int32_t c = 0; c < static_cast<std::int32_t>(g_->checks.size()); ++c) {
             const auto& gc = g_->checks[c];
             if (!interleaved_[gc.kind]) continue;
