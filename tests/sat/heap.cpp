@@ -8,12 +8,20 @@
 namespace heap_test {
 using namespace hybrid::sat;
 
+namespace {
+/// Activities of 1..200 variables, all distinct.
+std::vector<double> random_activities(std::mt19937_64& rng) {
+    std::vector<double> activity(1 + rng() % 200);
+    for (std::size_t v = 0; v < activity.size(); ++v) activity[v] = static_cast<double>(rng() % 1000) + v * 1e-6;
+    return activity;
+}
+} // namespace
+
 TEST_CASE("the heap pops variables by decreasing activity and follows increases", "[sat][heap]") {
     std::mt19937_64 rng(3);
     for (int round = 0; round < 50; ++round) {
-        const int n = 1 + static_cast<int>(rng() % 200);
-        std::vector<double> activity(n);
-        for (var v = 0; v < n; ++v) activity[v] = static_cast<double>(rng() % 1000) + v * 1e-6; // distinct
+        std::vector<double> activity = random_activities(rng);
+        const int n = static_cast<int>(activity.size());
         var_heap heap;
         for (var v = 0; v < n; ++v) heap.insert(v, activity);
         REQUIRE(heap.valid(activity));
@@ -46,9 +54,8 @@ TEST_CASE("the heap pops variables by decreasing activity and follows increases"
 TEST_CASE("appended variables come out as inserted ones, less those removed first", "[sat][heap]") {
     std::mt19937_64 rng(5);
     for (int round = 0; round < 50; ++round) {
-        const int n = 1 + static_cast<int>(rng() % 200);
-        std::vector<double> activity(n);
-        for (var v = 0; v < n; ++v) activity[v] = static_cast<double>(rng() % 1000) + v * 1e-6; // distinct
+        std::vector<double> activity = random_activities(rng);
+        const int n = static_cast<int>(activity.size());
         std::vector<char> gone(n);
         for (auto& g : gone) g = rng() % 3 == 0;
         var_heap inserted, appended;
