@@ -75,6 +75,10 @@ struct leg_reach {
     static constexpr std::string_view name = "leg";
     using per = leg;
     static constexpr bool object_independent = true; // the same geometry for every leg
+    /// Interleaved looks ahead: a grounded leg's open cell loses the cells out of
+    /// reach of the CM before the search tries them (docs/results.md, "Look-ahead
+    /// by default").
+    static constexpr bool lookahead = true;
     static void reads(auto& r, int l) {
         r.template guard<grounded>(true, l);
         r.template read<leg_at>(l);
@@ -95,6 +99,9 @@ struct leg_reach {
 /// L_bal: the CM is strictly inside the support polygon of the grounded legs.
 struct balance {
     static constexpr std::string_view name = "bal";
+    /// Interleaved looks ahead: with the feet known, the CM loses the cells outside
+    /// their hull before a shift goes there (docs/results.md, "Look-ahead by default").
+    static constexpr bool lookahead = true;
     static void reads(auto& r) {
         for (int l = 0; l < 4; ++l) r.template read<grounded>(l);       // inputs 0..3
         for (int l = 0; l < 4; ++l) r.template read_when<leg_at>(l, l); // 4..7: only a grounded leg's cell counts

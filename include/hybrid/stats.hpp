@@ -14,6 +14,7 @@ struct check_statistics {
     double seconds = 0;        ///< time inside the check, precomputation included
     std::uint64_t nogoods = 0; ///< clauses this check added (Interleaved, Replan)
     std::uint64_t lifted = 0;  ///< Interleaved: copies of its nogoods in the other states
+    bool lookahead = false;    ///< Interleaved: it looked ahead (strategy/policies.hpp, lookahead)
 };
 
 struct statistics {

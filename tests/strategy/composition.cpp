@@ -59,6 +59,41 @@ TEST_CASE("the planner's strategy table describes its composition") {
     CHECK(t.names == std::vector<std::string>{"filt-repl", "int-la"});
 }
 
+namespace {
+/// glare, declaring that Interleaved should look ahead on it.
+struct eager_glare : toy::glare {
+    static constexpr bool lookahead = true;
+};
+struct eager_domain : toy::domain {
+    using checks = hybrid::list<toy::power, eager_glare>;
+};
+} // namespace
+
+// Interleaved<C> follows the check's declaration; an explicit argument overrides it.
+static_assert(Interleaved<eager_glare>::looks_ahead && !Interleaved<toy::glare>::looks_ahead);
+static_assert(!Interleaved<eager_glare, lookahead::off>::looks_ahead &&
+              Interleaved<toy::glare, lookahead::on>::looks_ahead);
+static_assert(Interleaved<eager_glare>::name == "int", "the label names the strategy, not its propagation");
+
+TEST_CASE("Interleaved looks ahead where the check declares it, as if asked to") {
+    toy::instance in{.cells = 4, .horizon = 7, .max_on = 4, .forbidden = 1};
+    const solve_options all{.mode = mode::all};
+    const auto declared = planner<eager_domain, Interleaved<toy::power>, Interleaved<eager_glare>>(in).solve(all);
+    const auto asked =
+        planner<eager_domain, Interleaved<toy::power>, Interleaved<eager_glare, lookahead::on>>(in).solve(all);
+    const auto plain =
+        planner<eager_domain, Interleaved<toy::power>, Interleaved<eager_glare, lookahead::off>>(in).solve(all);
+    REQUIRE(declared.stats.plans > 0);
+    CHECK(declared.stats.checks[1].lookahead);
+    CHECK_FALSE(declared.stats.checks[0].lookahead);
+    CHECK_FALSE(plain.stats.checks[1].lookahead);
+    CHECK(declared.stats.checks[1].strategy == "int");
+    // The same search as the explicit look-ahead, and the same plans as without it.
+    CHECK(declared.stats.conflicts == asked.stats.conflicts);
+    CHECK(declared.stats.checks[1].count == asked.stats.checks[1].count);
+    CHECK(declared.stats.plans == plain.stats.plans);
+}
+
 TEST_CASE("a policy written outside the library: Filter, then Replan after k refutations") {
     toy::instance in{.cells = 3, .horizon = 6, .max_on = 3, .forbidden = 1};
     const solve_options all{.mode = mode::all};

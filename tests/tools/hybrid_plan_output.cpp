@@ -53,6 +53,8 @@ TEST_CASE("hybrid-plan prints one JSON object with every statistics field", "[to
     for (const auto& [name, c] : j.at("checks").items())
         for (const char* field : {"count", "cache_hits", "time", "nogoods", "lifted"}) CHECK(c.at(field).is_number());
     CHECK(j.at("checks").at("leg").at("count") == 10000); // Pre computes every (leg cell, CM cell) once
+    CHECK(j.at("checks").at("leg").at("lookahead") == false);
+    CHECK(j.at("checks").at("bal").at("lookahead") == true); // legged::balance declares it
     for (const char* field : {"solves", "restarts", "decisions", "conflicts", "propagations", "variables", "clauses",
                               "encode_time", "precompute_time"})
         CHECK(j.at("search").at(field).is_number());
@@ -63,6 +65,11 @@ TEST_CASE("hybrid-plan spells out the strategy of every check", "[tools][hybrid-
         run_json("--instance " + instance_file("manipulation/rm-01.json") + " --strategy all=int-la --mode first");
     CHECK(j.at("strategy") == "rob=int-la,pay=int-la");
     CHECK(j.at("checks").at("pay").at("strategy") == "int-la");
+    CHECK(j.at("checks").at("pay").at("lookahead") == true);
+    // int follows the check: the manipulation checks do not declare look-ahead.
+    const json plain =
+        run_json("--instance " + instance_file("manipulation/rm-01.json") + " --strategy all=int --mode first");
+    CHECK(plain.at("checks").at("pay").at("lookahead") == false);
 }
 
 TEST_CASE("hybrid-plan --print-plans: the plans of tl-01 are the same under every strategy", "[tools][hybrid-plan]") {

@@ -32,6 +32,13 @@
 // always stay, since the check applies only where they hold. Without the
 // hook, or with solve_options::check_explanations off, a nogood is the failing
 // input. Debug builds try a few covered inputs of each explanation.
+//
+// Optional: `static constexpr bool lookahead = true`, the check's default for
+// Interleaved (strategy/policies.hpp, lookahead::as_declared): also evaluate it
+// when all inputs but one are assigned, and rule out the last one's failing
+// values before the search tries them. It costs evaluations (up to the open
+// input's domain per look) and saves conflicts: declare it for a check that is
+// cheap against a conflict, where measured to pay.
 #include <concepts>
 #include <cstdint>
 #include <span>
@@ -68,6 +75,15 @@ template <class C>
 constexpr bool object_independent_v = [] {
     if constexpr (requires { C::object_independent; })
         return static_cast<bool>(C::object_independent);
+    else
+        return false;
+}();
+
+/// Whether check C asks Interleaved to look ahead by default (see above).
+template <class C>
+constexpr bool declares_lookahead_v = [] {
+    if constexpr (requires { C::lookahead; })
+        return static_cast<bool>(C::lookahead);
     else
         return false;
 }();

@@ -154,6 +154,7 @@ private:
     void watch(std::int32_t kind, bool lookahead) override {
         interleaved_[kind] = 1;
         lookahead_[kind] = lookahead;
+        stats_.checks[static_cast<std::size_t>(kind)].lookahead = lookahead;
     }
 
     bool holds(sat::var v) const { return solver_->value(v) == sat::lbool::true_; }

@@ -27,11 +27,18 @@
 #include <cstdint>
 #include <string_view>
 
+#include "../model/check.hpp"
+
 namespace hybrid {
 
 enum class strategy_kind : std::uint8_t { none, pre, interleaved, filter, replan };
 
-enum class lookahead : std::uint8_t { off, on };
+/// Whether Interleaved also evaluates a check whose inputs are all assigned but one.
+enum class lookahead : std::uint8_t {
+    off,         ///< only once every input is assigned
+    on,          ///< also with one input open: its failing values are ruled out
+    as_declared, ///< on when the check declares `lookahead = true` (model/check.hpp), else off
+};
 
 /// How Replan goes on after a refuted candidate.
 enum class replan_mode : std::uint8_t {
@@ -76,12 +83,17 @@ template <class Check> struct Pre {
 /// Interleaved: evaluate the check inside the search as soon as a step's inputs
 /// are assigned; a failure becomes a nogood over exactly those inputs. With
 /// look-ahead, once all inputs but one are assigned, the failing values of the
-/// last one are ruled out before they are tried.
-template <class Check, lookahead Lookahead = lookahead::off> struct Interleaved {
+/// last one are ruled out before they are tried. By default the check decides
+/// (lookahead::as_declared): look-ahead trades check evaluations for conflicts,
+/// which pays where evaluations are cheap against the search.
+template <class Check, lookahead Lookahead = lookahead::as_declared> struct Interleaved {
     using check = Check;
     static constexpr std::string_view name = Lookahead == lookahead::on ? "int-la" : "int";
     static constexpr strategy_choice choice{strategy_kind::interleaved, Lookahead == lookahead::on};
-    template <class Ctx> void interleave(Ctx& ctx) { ctx.watch(Lookahead == lookahead::on); }
+    /// Whether this policy looks ahead on its check.
+    static constexpr bool looks_ahead =
+        Lookahead == lookahead::on || (Lookahead == lookahead::as_declared && declares_lookahead_v<Check>);
+    template <class Ctx> void interleave(Ctx& ctx) { ctx.watch(looks_ahead); }
 };
 
 /// Filter: enumerate candidates, discard those whose history fails the check.

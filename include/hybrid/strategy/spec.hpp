@@ -1,7 +1,8 @@
 #pragma once
 // Strategy assignments written as text, for tools: "leg=pre,bal=int" or
-// "all=filt". Names: none, pre, int, int-la (Interleaved with look-ahead),
-// filt, repl (restart), repl-inc (incremental), repl-batch (batch of k).
+// "all=filt". Names: none, pre, int (Interleaved, looking ahead where the check
+// declares it), int-la (Interleaved, always looking ahead), filt, repl (restart),
+// repl-inc (incremental), repl-batch (batch of k).
 #include <string>
 #include <string_view>
 #include <vector>

@@ -26,8 +26,9 @@ inline void write_statistics(json_object& out, const hybrid::statistics& s) {
     out["timed_out"] = s.timed_out;
     json_object checks = json_object::object();
     for (const auto& c : s.checks)
-        checks[c.name] = {{"strategy", c.strategy}, {"count", c.count},     {"cache_hits", c.cache_hits},
-                          {"time", c.seconds},      {"nogoods", c.nogoods}, {"lifted", c.lifted}};
+        checks[c.name] = {{"strategy", c.strategy},  {"count", c.count},     {"cache_hits", c.cache_hits},
+                          {"time", c.seconds},       {"nogoods", c.nogoods}, {"lifted", c.lifted},
+                          {"lookahead", c.lookahead}};
     out["checks"] = std::move(checks);
     out["search"] = {
         {"solves", s.solves},       {"restarts", s.restarts},          {"decisions", s.decisions},

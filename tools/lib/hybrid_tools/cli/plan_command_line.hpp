@@ -27,8 +27,9 @@ inline std::string plan_footer(const plan_help& h) {
     return "SPEC gives each check a strategy: CHECK=NAME,... or all=NAME, e.g. leg=pre,bal=int" +
            (h.checks.empty() ? std::string() : " (" + h.checks + ")") +
            ";\nchecks not named are not checked.\n"
-           "NAME: none, pre, int, int-la (Interleaved with look-ahead), filt, repl (restart),\n"
-           "repl-inc (incremental), repl-batch.\n\n"
+           "NAME: none, pre, int (Interleaved; looks ahead where the check declares it),\n"
+           "int-la (Interleaved, always looking ahead), filt, repl (restart), repl-inc\n"
+           "(incremental), repl-batch.\n\n"
            "Exit code: 0 the run completed (with plans or without), 1 bad input or usage,\n"
            "2 an internal error, 3 the time limit stopped the run, 4 the memory limit,\n"
            "130 SIGINT (the JSON then says \"interrupted\": true). A limit reached inside a\n"
