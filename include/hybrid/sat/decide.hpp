@@ -85,7 +85,14 @@ template <class P> void solver<P>::drop_fixed_from_order() {
     fixed_at_cleanup_ = fixed;
 }
 
+/// Requires: every unassigned variable is in the heap (backtrack reinserts them).
+/// A total assignment is known by the trail's length: the heap then holds assigned
+/// variables only, and popping each of them (a sift apiece) would find nothing. ALL
+/// reaches one total assignment per plan, so that was most of the decision cost of an
+/// enumeration; the entries stay, and later pops skip them as before.
 template <class P> lit solver<P>::pick_branch() {
+    assert(trail_.size() <= static_cast<std::size_t>(num_vars()));
+    if (trail_.size() == static_cast<std::size_t>(num_vars())) return no_lit;
     while (!order_.empty()) {
         const var v = order_.pop(activity_);
         if (values_[lit::positive(v).code] == 0) return lit::make(v, phase_[v]);
