@@ -73,19 +73,22 @@ std::string enlarged(const std::string& file, int side) {
 } // namespace
 
 TEST_CASE("hybrid-plan: --timeout holds within 5 % wherever the run is", "[reliability][limits][cli]") {
-    const double timeout = 2;
     const std::string big_legged = enlarged("legged/ll-01.json", 60),
                       big_manipulation = enlarged("manipulation/rm-01.json", 60);
     struct where {
         const char* what;
         std::string arguments;
+        double timeout; // well inside the run's work on a fast machine
     };
     for (const auto& w :
          {where{"search (FILT enumeration)",
-                "--instance " + instance_file("legged/ll-03.json") + " --strategy all=filt --mode all"},
-          where{"lowering and Pre's precomputation", "--instance " + big_legged + " --strategy leg=pre --mode first"},
-          where{"batch precomputation", "--instance " + big_manipulation + " --strategy rob=pre --mode first"}}) {
+                "--instance " + instance_file("legged/ll-03.json") + " --strategy all=filt --mode all", 2},
+          // The whole run takes about 1.4 s on a fast machine: Pre's 13 M inputs, then the encoding.
+          where{"lowering and Pre's precomputation", "--instance " + big_legged + " --strategy leg=pre --mode first",
+                0.8},
+          where{"batch precomputation", "--instance " + big_manipulation + " --strategy rob=pre --mode first", 2}}) {
         INFO(w.what);
+        const double timeout = w.timeout;
         const auto r = run(w.arguments + " --timeout " + std::to_string(timeout));
         CHECK(r.exit_code == 3);
         REQUIRE(r.report.is_object());
