@@ -68,30 +68,48 @@ struct check_tables {
     std::vector<std::uint8_t> rob, pay;
 };
 
-/// Both tables in one pass, 2·(W·H)² inputs. Each arm's inverse kinematics and each
-/// cell's point are computed once per cell, not once per pair; the per-pair work is the
-/// same arithmetic as robots_clear / payload_clear, so the answers are identical.
-inline check_tables precompute_tables(const instance& in) {
+/// L_rob on all (W·H)² inputs, in check_tables::rob's order. Each arm's inverse
+/// kinematics is computed once per cell, not once per pair; the per-pair work is the
+/// same arithmetic as robots_clear, so the answers are identical.
+inline std::vector<std::uint8_t> robots_table(const instance& in) {
     const int n = in.cells();
     std::vector<std::optional<arm_pose>> arm0(n), arm1(n);
-    std::vector<Eigen::Vector3d> points(n);
     for (int i = 0; i < n; ++i) {
-        const cell c = in.cell_at(i);
-        arm0[i] = reach(in, 0, c);
-        arm1[i] = reach(in, 1, c);
-        points[i] = in.point(c);
+        arm0[i] = reach(in, 0, in.cell_at(i));
+        arm1[i] = reach(in, 1, in.cell_at(i));
     }
+    std::vector<std::uint8_t> rob(std::size_t(n) * n);
+    for (int i = 0; i < n; ++i)
+        for (int k = 0; k < n; ++k)
+            rob[std::size_t(i) * n + k] = arm0[i] && arm1[k] && arms_clear(*arm0[i], *arm1[k], in.geo.link_radius);
+    return rob;
+}
+
+/// L_pay of one rod shape on every cell: `out[index(a)]` is payload_clear(a, a + offset),
+/// 0 where a + offset leaves the grid. W·H inputs, where L_pay's whole pair table has (W·H)².
+inline std::vector<std::uint8_t> payload_table(const instance& in, cell offset) {
+    std::vector<std::uint8_t> out(in.cells(), 0);
+    for (int i = 0; i < in.cells(); ++i) {
+        const cell a = in.cell_at(i), b{a.x + offset.x, a.y + offset.y};
+        out[i] = in.inside(b) && payload_clear(in, a, b);
+    }
+    return out;
+}
+
+/// Both tables in one pass, 2·(W·H)² inputs (each cell's point computed once).
+inline check_tables precompute_tables(const instance& in) {
+    const int n = in.cells();
+    std::vector<Eigen::Vector3d> points(n);
+    for (int i = 0; i < n; ++i) points[i] = in.point(in.cell_at(i));
     check_tables t;
-    t.rob.resize(std::size_t(n) * n);
+    t.rob = robots_table(in);
     t.pay.resize(std::size_t(n) * n);
     for (int i = 0; i < n; ++i)
         for (int k = 0; k < n; ++k) {
-            const std::size_t at = std::size_t(i) * n + k;
-            t.rob[at] = arm0[i] && arm1[k] && arms_clear(*arm0[i], *arm1[k], in.geo.link_radius);
             bool clear = true;
             for (const obstacle& o : in.obstacles)
                 if (!(clear = rod_clear_of(points[i], points[k], in.geo.rod_radius, o))) break;
-            t.pay[at] = clear;
+            t.pay[std::size_t(i) * n + k] = clear;
         }
     return t;
 }

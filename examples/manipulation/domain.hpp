@@ -119,7 +119,7 @@ struct robots_check {
     static bool feasible(const instance& in, int, std::span<const int> v) {
         return robots_clear(in, in.cell_at(v[0]), in.cell_at(v[1]));
     }
-    static std::vector<std::uint8_t> precompute(const instance& in, int) { return precompute_tables(in).rob; }
+    static std::vector<std::uint8_t> precompute(const instance& in, int) { return robots_table(in); }
 };
 
 /// L_pay: a rod keeps clear of every obstacle (one check per rod).
@@ -131,15 +131,9 @@ struct payload_check {
         cell a = in.cell_at(v[0]), off = offset_of(in.rods[o]), b{a.x + off.x, a.y + off.y};
         return in.inside(b) && payload_clear(in, a, b);
     }
+    /// Only this rod's pairs (A, A + offset): W·H inputs, not L_pay's whole pair table.
     static std::vector<std::uint8_t> precompute(const instance& in, int o) {
-        auto pairs = precompute_tables(in).pay; // every (A, B) cell pair: keep this rod's B = A + offset
-        std::vector<std::uint8_t> out(in.cells(), 0);
-        cell off = offset_of(in.rods[o]);
-        for (int i = 0; i < in.cells(); ++i) {
-            cell a = in.cell_at(i), b{a.x + off.x, a.y + off.y};
-            if (in.inside(b)) out[i] = pairs[static_cast<std::size_t>(i) * in.cells() + in.index(b)];
-        }
-        return out;
+        return payload_table(in, offset_of(in.rods[o]));
     }
 };
 

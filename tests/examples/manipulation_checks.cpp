@@ -5,6 +5,7 @@
 #include <string>
 
 #include "truth_table.hpp"
+#include "manipulation/domain.hpp"
 #include "manipulation/load.hpp"
 
 // A namespace per file: the folder's tests build as one unit.
@@ -75,6 +76,40 @@ TEST_CASE("batch equals per-input on every shipped manipulation instance", "[exa
                 mismatches += tables.rob[at] != manipulation::robots_clear(in, in.cell_at(i), in.cell_at(k));
                 mismatches += tables.pay[at] != manipulation::payload_clear(in, in.cell_at(i), in.cell_at(k));
             }
+        CHECK(mismatches == 0);
+    }
+}
+
+TEST_CASE("the checks' precompute hooks equal feasible on every input", "[examples][manipulation]") {
+    using manipulation::payload_check, manipulation::robots_check;
+    for (const std::string& file :
+         {test_support::instance_file("manipulation/rm-01.json"),
+          test_support::instance_file("manipulation/rm-03.json"),
+          test_support::instance_file("manipulation/rm-05.json"), test_support::reference_file("tiny/tm-01.json"),
+          test_support::reference_file("tiny/tm-05.json")}) {
+        INFO(file);
+        const auto in = manipulation::load_instance(file);
+        const int n = in.cells();
+        std::size_t mismatches = 0;
+        const auto rob = robots_check::precompute(in, 0);
+        REQUIRE(rob.size() == std::size_t(n) * n);
+        for (int i = 0; i < n; ++i)
+            for (int k = 0; k < n; ++k) {
+                const int v[] = {i, k};
+                mismatches += rob[std::size_t(i) * n + k] != robots_check::feasible(in, 0, v);
+            }
+        REQUIRE(!in.rods.empty());
+        for (int o = 0; o < static_cast<int>(in.rods.size()); ++o) {
+            const auto pay = payload_check::precompute(in, o);
+            REQUIRE(pay.size() == std::size_t(n));
+            std::size_t failing = 0;
+            for (int i = 0; i < n; ++i) {
+                const int v[] = {i};
+                mismatches += pay[i] != payload_check::feasible(in, o, v);
+                failing += pay[i] == 0;
+            }
+            CHECK(failing > 0); // rods near the edge leave the grid: the table has zeros to get right
+        }
         CHECK(mismatches == 0);
     }
 }
