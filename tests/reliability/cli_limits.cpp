@@ -86,7 +86,9 @@ TEST_CASE("hybrid-plan: --timeout holds within 5 % wherever the run is", "[relia
           // The whole run takes about 1.4 s on a fast machine: Pre's 13 M inputs, then the encoding.
           where{"lowering and Pre's precomputation", "--instance " + big_legged + " --strategy leg=pre --mode first",
                 0.8},
-          where{"batch precomputation", "--instance " + big_manipulation + " --strategy rob=pre --mode first", 2}}) {
+          // L_rob's batch takes about 0.15 s; the limit falls in the encoding after it.
+          where{"batch precomputation, then the encoding",
+                "--instance " + big_manipulation + " --strategy rob=pre --mode first", 1}}) {
         INFO(w.what);
         const double timeout = w.timeout;
         const auto r = run(w.arguments + " --timeout " + std::to_string(timeout));
