@@ -61,6 +61,13 @@ inline bool payload_clear(const instance& in, cell a, cell b) {
     return true;
 }
 
+/// L_pay for a rod whose first cell is `a` and whose second is a + offset: the second
+/// cell on the table, and the rod clear of every obstacle.
+inline bool rod_clear_at(const instance& in, cell a, cell offset) {
+    const cell b{a.x + offset.x, a.y + offset.y};
+    return in.inside(b) && payload_clear(in, a, b);
+}
+
 /// The whole input space of both checks: `rob[index(ee0) * cells() + index(ee1)]` is
 /// robots_clear(ee0, ee1) and `pay[index(a) * cells() + index(b)]` is payload_clear(a, b),
 /// 1 or 0. In x-major index order this is the line order of tests/data/reference/tables.
@@ -85,14 +92,11 @@ inline std::vector<std::uint8_t> robots_table(const instance& in) {
     return rob;
 }
 
-/// L_pay of one rod shape on every cell: `out[index(a)]` is payload_clear(a, a + offset),
-/// 0 where a + offset leaves the grid. W·H inputs, where L_pay's whole pair table has (W·H)².
+/// L_pay of one rod shape on every cell: `out[index(a)]` is rod_clear_at(a, offset).
+/// W·H inputs, where L_pay's whole pair table has (W·H)².
 inline std::vector<std::uint8_t> payload_table(const instance& in, cell offset) {
-    std::vector<std::uint8_t> out(in.cells(), 0);
-    for (int i = 0; i < in.cells(); ++i) {
-        const cell a = in.cell_at(i), b{a.x + offset.x, a.y + offset.y};
-        out[i] = in.inside(b) && payload_clear(in, a, b);
-    }
+    std::vector<std::uint8_t> out(in.cells());
+    for (int i = 0; i < in.cells(); ++i) out[i] = rod_clear_at(in, in.cell_at(i), offset);
     return out;
 }
 

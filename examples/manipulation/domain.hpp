@@ -128,8 +128,7 @@ struct payload_check {
     using per = rod_id;
     static void reads(auto& r, int o) { r.template read<rod_at>(o); }
     static bool feasible(const instance& in, int o, std::span<const int> v) {
-        cell a = in.cell_at(v[0]), off = offset_of(in.rods[o]), b{a.x + off.x, a.y + off.y};
-        return in.inside(b) && payload_clear(in, a, b);
+        return rod_clear_at(in, in.cell_at(v[0]), offset_of(in.rods[o]));
     }
     /// Only this rod's pairs (A, A + offset): W·H inputs, not L_pay's whole pair table.
     static std::vector<std::uint8_t> precompute(const instance& in, int o) {
