@@ -137,26 +137,31 @@ struct balance {
     }
 };
 
-/// A lower bound on the steps to the goal, for the state-space search. A place
-/// step moves no CM (the step shapes), and places one leg; the CM moves one cell
-/// (Chebyshev) per shift. So the steps are at least the CM's distance to the goal
-/// plus one place for each leg that is lifted, or, where every kept state passes
-/// leg reach (Pre or Interleaved), for each leg out of reach of the goal's CM:
-/// it must be placed again before the goal state, which checks it.
-struct legs_to_goal {
-    // values: leg_at(0..3), ground(0..3), cm_at
-    static void reads(auto& r) {
-        for (int l = 0; l < 4; ++l) r.template read<leg_at>(l);
-        for (int l = 0; l < 4; ++l) r.template read<grounded>(l);
-        r.template read<cm_at>();
+/// A lower bound on the steps to the goal, as a sum of two terms (the state-space
+/// search prunes by it; the SAT encoding states it as clauses). A place step moves
+/// no CM (the step shapes), and places one leg; the CM moves one cell (Chebyshev)
+/// per shift. So the steps are at least the CM's distance to the goal plus one
+/// place for each leg that must be placed again.
+struct cm_to_goal {
+    static void reads(auto& r) { r.template read<cm_at>(); }
+    static int steps(const instance& in, int, std::span<const int> v) {
+        const cell cm = in.cell_at(v[0]);
+        return std::max(std::abs(cm.x - in.goal.x), std::abs(cm.y - in.goal.y));
     }
-    static int steps(const instance& in, std::span<const int> v, const auto& checked) {
-        const bool reach = checked.template holds<leg_reach>();
-        const cell cm = in.cell_at(v[8]);
-        int places = 0;
-        for (int l = 0; l < 4; ++l)
-            places += !v[4 + l] || (reach && !leg_in_reach(in.geo, in.cell_at(v[l]), in.goal)) ? 1 : 0;
-        return std::max(std::abs(cm.x - in.goal.x), std::abs(cm.y - in.goal.y)) + places;
+};
+
+/// One place for a lifted leg, or, where every kept state passes leg reach (Pre or
+/// Interleaved), for a leg out of reach of the goal's CM: it must be placed again
+/// before the goal state, which checks it.
+struct leg_to_place {
+    using per = leg;
+    static void reads(auto& r, int l) {
+        const int down = r.template read<grounded>(l);
+        r.template read_when<leg_at>(down, l);
+    }
+    static int steps(const instance& in, int, std::span<const int> v, const auto& checked) {
+        if (!v[0]) return 1;
+        return checked.template holds<leg_reach>() && !leg_in_reach(in.geo, in.cell_at(v[1]), in.goal) ? 1 : 0;
     }
 };
 
@@ -165,7 +170,7 @@ struct domain {
     using fluents = hybrid::list<leg_at, grounded, cm_at>;
     using actions = hybrid::list<lift, place, shift>;
     using checks = hybrid::list<leg_reach, balance>;
-    using goal_bound = legs_to_goal;
+    using goal_bound = hybrid::sum_of<cm_to_goal, leg_to_place>;
 
     static void initial(auto& s) {
         const auto& in = s.instance();

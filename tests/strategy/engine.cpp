@@ -199,9 +199,10 @@ TEST_CASE("FIRST returns exactly one plan; ALL stops at max_plans exactly") {
 
 TEST_CASE("a timeout returns partial statistics") {
     auto in = legged::load_instance(instance_file("legged/ll-05.json"));
-    for (const char* spec : {"all=filt", "leg=pre,bal=int"}) {
+    // PRE+INT finishes ll-05's ALL in about 0.3 s in a Release build: a limit well below.
+    for (auto [spec, limit] : {std::pair{"all=filt", 0.5}, std::pair{"leg=pre,bal=int", 0.05}}) {
         CAPTURE(spec);
-        auto r = run_spec<legged::domain>(in, spec, {.mode = mode::all, .timeout = 0.5});
+        auto r = run_spec<legged::domain>(in, spec, {.mode = mode::all, .timeout = limit});
         CHECK(r.stats.timed_out);
         CHECK(r.stats.time_all < 5);
         CHECK(r.stats.plans == r.plans.size());

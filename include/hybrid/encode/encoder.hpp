@@ -13,7 +13,8 @@
 // step (extend_to); the goal is added at a makespan, permanently or under an
 // activation literal for the incremental horizon. Given reachability units,
 // each state also gets the facts the reachability bounds rule out (implied
-// clauses: the same models).
+// clauses: the same models); given the domain's goal bound as a sum of terms,
+// each state gets its sum (goal_terms.hpp), and the goal bounds it.
 #include <algorithm>
 #include <cstdint>
 #include <limits>
@@ -25,6 +26,7 @@
 #include "../model/ground.hpp"
 #include "../model/plan.hpp"
 #include "cardinality.hpp"
+#include "goal_terms.hpp"
 #include "reachability_units.hpp"
 #include "../detail/gcc_false_positives.hpp"
 
@@ -38,10 +40,12 @@ public:
     /// `product_from` or more literals takes the product encoding, a shorter one the
     /// ladder (cardinality.hpp; ladder_only: the ladder everywhere).
     /// `implied`: add the problem's implied clauses to every state (ground_problem::implied).
+    /// `goal_terms`, when given, must be of g and outlive the encoder.
     explicit encoder(const model::ground_problem& g, const reachability_units* bounds = nullptr,
-                     std::size_t product_from = product_threshold, bool implied = true)
-        : g_(&g), bounds_(bounds), product_from_(product_from), implied_(implied), makes_true_(g.num_atoms),
-          makes_false_(g.num_atoms) {
+                     std::size_t product_from = product_threshold, bool implied = true,
+                     const goal_term_clauses* goal_terms = nullptr)
+        : g_(&g), bounds_(bounds), goal_terms_(goal_terms), product_from_(product_from), implied_(implied),
+          makes_true_(g.num_atoms), makes_false_(g.num_atoms) {
         in_group_.assign(g.num_atoms, 0);
         for (const auto& grp : g.groups)
             for (int v = 0; v < grp.size; ++v) in_group_[grp.first + v] = 1;
@@ -152,9 +156,20 @@ private:
         return sat::lit::make(state_var(t, k.atom), k.atom_value);
     }
 
-    /// S_0..S_n: the facts too far from the goal on S_n are false (under `activation`
-    /// when given). Those that cannot hold yet are fixed by add_state already.
+    /// S_0..S_n: the facts too far from the goal on S_n are false, and the goal bound's
+    /// sum on S_t is at most n - t (under `activation` when given). The facts that cannot
+    /// hold yet are fixed by add_state already.
     template <clause_sink S> void add_goal_bounds(S& s, int n, sat::lit activation) {
+        if (goal_terms_)
+            for (int t = 0; t <= n; ++t) {
+                const auto& sum = goal_term_sums_[static_cast<std::size_t>(t)];
+                const std::size_t slack = static_cast<std::size_t>(n - t);
+                if (slack >= sum.size()) continue;
+                if (activation == sat::no_lit)
+                    clause(s, {~sum[slack]});
+                else
+                    clause(s, {~activation, ~sum[slack]});
+            }
         if (!bounds_) return;
         for (int t = 0; t <= n; ++t)
             for (const auto& k : bounds_->facts()) {
@@ -190,6 +205,8 @@ private:
             for (auto l : amo) x.push_back(state_lit(t, l));
             some_of(s, x, true, product_from_);
         }
+        if (goal_terms_)
+            goal_term_sums_.push_back(goal_terms_->define(s, [&](model::literal l) { return state_lit(t, l); }));
     }
 
     sat::lit frame_lit(int t, model::literal l) const {
@@ -243,6 +260,8 @@ private:
 
     const model::ground_problem* g_;
     const reachability_units* bounds_;
+    const goal_term_clauses* goal_terms_;
+    std::vector<std::vector<sat::lit>> goal_term_sums_; // per state: "the sum >= j", j = 1..
     std::size_t product_from_;
     bool implied_;
     std::vector<std::vector<std::int32_t>> makes_true_, makes_false_;

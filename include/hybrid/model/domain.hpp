@@ -21,6 +21,14 @@
 // a state of depth t at makespan n when t + steps > n (search/states/bounds.hpp).
 // steps may take a third argument, const hybrid::enforced_checks<domain>&, to rely
 // on a check only where every state the search keeps passes it.
+// A goal bound may instead be a sum of terms, `using goal_bound = hybrid::sum_of<T...>;`:
+// each term reads fluents as a check does (split per object with `using per = ...;`)
+// and returns its part, static int steps(const instance&, int object, std::span<const
+// int> values) (or with a fourth argument, const hybrid::enforced_checks<domain>&); the
+// sum over every ground term is the bound, and must be admissible. A term's input space
+// must be small (model/goal_terms.hpp tabulates it): then the SAT encoding states the
+// bound as clauses too (encode/goal_terms.hpp), in S_t of makespan n "the sum is at
+// most n - t", besides the state-space search's pruning.
 // An implied clause (s.clause, s.never, as in invariants) holds in S0 and in every
 // state that steps reach from it, whatever the invariants: the actions keep it, so it
 // forbids nothing. The SAT encoding adds them to every state (lemmas that CDCL would
@@ -46,6 +54,23 @@ namespace hybrid {
 /// Whether D names a goal bound (using goal_bound = ...;).
 template <class D> constexpr bool has_goal_bound = requires { typename D::goal_bound; };
 
+/// A goal bound written as the sum of its terms (see above).
+template <class... T> struct sum_of { using terms = list<T...>; };
+
+namespace detail {
+template <class B> struct is_sum_of : std::false_type {};
+template <class... T> struct is_sum_of<sum_of<T...>> : std::true_type {};
+} // namespace detail
+
+/// Whether D's goal bound is a sum of terms (hybrid::sum_of).
+template <class D>
+constexpr bool has_goal_terms = [] {
+    if constexpr (has_goal_bound<D>)
+        return detail::is_sum_of<typename D::goal_bound>::value;
+    else
+        return false;
+}();
+
 /// Which of D's checks every state the search keeps passes, by the strategies of
 /// the run (Pre, Interleaved; not Filter, Replan or none): what a goal bound may
 /// rely on. One flag per entry of D::checks.
@@ -70,6 +95,16 @@ template <class L> struct all_actions;
 template <class... A> struct all_actions<list<A...>> : std::bool_constant<(action_type<A> && ...)> {};
 template <class L, class I> struct all_checks;
 template <class... C, class I> struct all_checks<list<C...>, I> : std::bool_constant<(check_type<C, I> && ...)> {};
+template <class D, class T>
+constexpr bool goal_term_type = requires(const typename D::instance& in, std::span<const int> v) {
+    { T::steps(in, 0, v) } -> std::convertible_to<int>;
+}
+|| requires(const typename D::instance& in, std::span<const int> v, const enforced_checks<D>& e) {
+    { T::steps(in, 0, v, e) } -> std::convertible_to<int>;
+};
+template <class D, class L> struct all_goal_terms;
+template <class D, class... T>
+struct all_goal_terms<D, list<T...>> : std::bool_constant<(goal_term_type<D, T> && ...)> {};
 template <class L> struct is_list : std::false_type {};
 template <class... T> struct is_list<list<T...>> : std::true_type {};
 } // namespace detail
@@ -120,7 +155,13 @@ template <class D> constexpr bool check_domain() {
         static_assert(detail::all_checks<typename D::checks, typename D::instance>::value,
                       "hybrid: every check needs static constexpr std::string_view name and static bool feasible(const "
                       "instance&, int object, std::span<const int> values)");
-        if constexpr (has_goal_bound<D>)
+        if constexpr (has_goal_terms<D>)
+            static_assert(detail::all_goal_terms<D, typename D::goal_bound::terms>::value,
+                          "hybrid: each term of a goal bound hybrid::sum_of<...> needs static int steps(const "
+                          "instance&, int object, std::span<const int> values) (or with a fourth argument, const "
+                          "hybrid::enforced_checks<domain>&) and static void reads(auto& r) (or reads(r, object) "
+                          "with using per = ...;)");
+        else if constexpr (has_goal_bound<D>)
             static_assert(
                 requires(const typename D::instance& in, std::span<const int> v) {
                     { D::goal_bound::steps(in, v) } -> std::convertible_to<int>;

@@ -127,6 +127,9 @@ struct ground_problem {
     std::vector<ground_check> checks;
     // the domain's admissible distance to the goal (optional, model/domain.hpp)
     std::vector<check_input> goal_bound_inputs; ///< what it reads, as a check would
+    /// A goal bound written as a sum of terms (hybrid::sum_of): each ground term, as a
+    /// check's ground form (kind: the term's index in the sum; no guards).
+    std::vector<ground_check> goal_terms;
 
     literal state(std::int32_t atom, bool value = true) const { return {atom, !value}; }
     literal action(std::int32_t a, bool value = true) const { return {num_atoms + a, !value}; }

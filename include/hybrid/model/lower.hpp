@@ -211,7 +211,24 @@ template <class D> ground_problem detail::lower_checked(const typename D::instan
         }
         ++kind;
     });
-    if constexpr (has_goal_bound<D>) {
+    if constexpr (has_goal_terms<D>) {
+        std::int32_t term = 0;
+        for_each_type<typename D::goal_bound::terms>([&]<class T>(T*) {
+            int objects = object_count<check_split_t<T>>(in);
+            for (int o = 0; o < objects; ++o) {
+                ground_check gt{term, o, {}, {}};
+                reads_context<D> r(lay, gt);
+                if constexpr (detail::reads_object<D, T>)
+                    T::reads(r, o);
+                else
+                    T::reads(r);
+                if (!gt.guards.empty())
+                    throw usage_error("a term of the goal bound declares a guard: a term reads inputs only");
+                g.goal_terms.push_back(std::move(gt));
+            }
+            ++term;
+        });
+    } else if constexpr (has_goal_bound<D>) {
         ground_check reads;
         reads_context<D> r(lay, reads);
         D::goal_bound::reads(r);

@@ -86,6 +86,7 @@ private:
         if constexpr (interleaves) h.interleave = &interleave_all;
         if constexpr (vets_candidates) h.judge = &judge_all;
         h.names = comp::names.data();
+        h.choices = comp::choices.data();
         return h;
     }
 

@@ -26,6 +26,7 @@
 
 #include "../encode/encoder.hpp"
 #include "../model/evaluate.hpp"
+#include "../model/goal_terms.hpp"
 #include "../model/ground.hpp"
 #include "../sat/solver.hpp"
 #include "check_cache.hpp"
@@ -47,7 +48,8 @@ struct composition_hooks {
     void (*prepare)(void* policies, engine_services&) = nullptr;    ///< null: no policy prepares
     void (*interleave)(void* policies, engine_services&) = nullptr; ///< set iff the core interleaves
     verdict (*judge)(void* policies, engine_services&) = nullptr;   ///< set iff the core vets candidates
-    const std::string_view* names = nullptr; ///< each check's policy label, in Domain::checks order
+    const std::string_view* names = nullptr;  ///< each check's policy label, in Domain::checks order
+    const strategy_choice* choices = nullptr; ///< each check's strategy, in Domain::checks order
 };
 
 /// The engine of every composition with these needs.
@@ -94,7 +96,7 @@ public:
         } catch (const limit_reached&) {
             throw time_limit_error("the time limit ran out while Pre's checks were precomputed for the formula");
         }
-        encode::encoder enc(*g_, bounds(), product_from(), opt_.implied_clauses);
+        encode::encoder enc(*g_, bounds(), product_from(), opt_.implied_clauses, goal_terms());
         for (int t = 0; t <= n; ++t) {
             enc.extend_to(buf, t, n);
             add_state_constraints(buf, enc, t, false);
@@ -237,7 +239,7 @@ private:
             propagator_ = std::make_unique<model_hook>(model_hook{on_model, this});
         }
         solver_ = std::make_unique<solver_type>(*propagator_, opt_.sat);
-        encoder_ = std::make_unique<encode::encoder>(*g_, bounds(), product_from(), opt_.implied_clauses);
+        encoder_ = std::make_unique<encode::encoder>(*g_, bounds(), product_from(), opt_.implied_clauses, goal_terms());
         nogoods_.mark_applied();
         states_ = 0;
         goal_added_ = false;
@@ -269,6 +271,26 @@ private:
         if (!opt_.reachability_units) return nullptr;
         if (!bounds_) bounds_.emplace(*g_);
         return &*bounds_;
+    }
+
+    /// The domain's goal bound as clauses, when it is a sum of terms, tabulated once
+    /// (none when the options say so). Its terms rely on the checks that every kept
+    /// state passes: Pre's and Interleaved's.
+    const encode::goal_term_clauses* goal_terms() {
+        if constexpr (has_goal_terms<D>) {
+            if (!opt_.domain_bound) return nullptr;
+            if (!goal_terms_) {
+                std::vector<bool> enforced;
+                for (std::size_t k = 0; k < g_->check_names.size(); ++k) {
+                    const auto kind = hooks_.choices ? hooks_.choices[k].kind : strategy_kind::none;
+                    enforced.push_back(kind == strategy_kind::pre || kind == strategy_kind::interleaved);
+                }
+                goal_terms_.emplace(*g_, model::tabulate_goal_terms<D>(*in_, *g_, std::move(enforced)));
+            }
+            return &*goal_terms_;
+        } else {
+            return nullptr;
+        }
     }
 
     void grow(int n) {
@@ -473,6 +495,7 @@ private:
     std::unique_ptr<propagator_type> propagator_;
     std::unique_ptr<solver_type> solver_;
     std::optional<encode::reachability_units> bounds_;
+    std::optional<encode::goal_term_clauses> goal_terms_;
     std::unique_ptr<encode::encoder> encoder_;
     int states_ = 0, horizon_ = 0;
     sat::lit activation_ = sat::no_lit;

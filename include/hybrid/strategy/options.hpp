@@ -72,8 +72,10 @@ struct solve_options {
     /// measured on the benchmark domains it gains a little on ALL and loses on FIRST
     /// (docs/results.md, "Action priority").
     bool action_priority = false;
-    /// Prune the state-space search by the domain's own admissible bound (a domain's
-    /// `goal_bound`, model/domain.hpp) besides the generic one: the same plans.
+    /// Use the domain's own admissible bound (a domain's `goal_bound`, model/domain.hpp):
+    /// it prunes the state-space search besides the generic bound, and, written as a sum
+    /// of terms (hybrid::sum_of), enters the SAT encoding as clauses
+    /// (encode/goal_terms.hpp). The same plans.
     bool domain_bound = true;
     const std::atomic<bool>* interrupt = nullptr; ///< set it to stop the run (partial statistics)
     /// The SAT search's knobs (seed, restarts, phase); its limits are set from the fields above.

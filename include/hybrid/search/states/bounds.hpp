@@ -5,13 +5,15 @@
 //                        distances (model/reachability.hpp)
 //   domain_goal_bound<D> the domain's own bound (D::goal_bound, model/domain.hpp),
 //                        for what a projection cannot see (a rod moves only once
-//                        both arms hold it); empty when D has none
+//                        both arms hold it); a sum of terms from their tables;
+//                        empty when D has none
 #include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
 
 #include "../../model/domain.hpp"
+#include "../../model/goal_terms.hpp"
 #include "../../model/ground.hpp"
 #include "../../model/reachability.hpp"
 #include "../../model/state_variables.hpp"
@@ -47,14 +49,14 @@ private:
     std::vector<std::vector<int>> table_;
 };
 
-template <class D, bool = has_goal_bound<D>> class domain_goal_bound {
+template <class D, bool = has_goal_bound<D>, bool = has_goal_terms<D>> class domain_goal_bound {
 public:
     static constexpr bool active = false;
     domain_goal_bound(const typename D::instance&, const model::ground_problem&, const model::state_variables&,
                       std::vector<bool>) {}
 };
 
-template <class D> class domain_goal_bound<D, true> {
+template <class D> class domain_goal_bound<D, true, false> {
 public:
     static constexpr bool active = true;
     /// Requires: g is the lowering of D on in (it holds the bound's inputs);
@@ -77,6 +79,35 @@ private:
     const typename D::instance* in_;
     input_reader reader_;
     enforced_checks<D> enforced_;
+    std::vector<int> values_;
+};
+
+/// A bound written as a sum of terms: each ground term's table entry, added.
+template <class D> class domain_goal_bound<D, true, true> {
+public:
+    static constexpr bool active = true;
+    /// Requires: g is the lowering of D on in; enforced as above.
+    domain_goal_bound(const typename D::instance& in, const model::ground_problem& g,
+                      const model::state_variables& vars, std::vector<bool> enforced)
+        : g_(&g), tables_(model::tabulate_goal_terms<D>(in, g, std::move(enforced))) {
+        for (const auto& gt : g.goal_terms) readers_.emplace_back(gt.inputs, vars, "a term of the domain's goal_bound");
+    }
+
+    /// D's lower bound on the steps from v to a goal state.
+    int operator()(const std::int32_t* v) {
+        int h = 0;
+        for (std::size_t k = 0; k < readers_.size(); ++k) {
+            if (tables_[k].max == 0) continue;
+            readers_[k].read(v, values_);
+            h += tables_[k].values[g_->goal_terms[k].canonical_key(values_)];
+        }
+        return h;
+    }
+
+private:
+    const model::ground_problem* g_;
+    std::vector<model::goal_term_table> tables_;
+    std::vector<input_reader> readers_;
     std::vector<int> values_;
 };
 
