@@ -45,10 +45,12 @@ struct weighted : toy::domain {
 };
 
 /// An admissible toy bound: each lamp that is off needs a toggle, one per step (a toggle
-/// needs the robot on its cell).
+/// needs the robot on its cell). A named type derived from sum_of is a sum as well.
+struct lamps_left : sum_of<lamp_off> {};
 struct lamps_off : toy::domain {
-    using goal_bound = sum_of<lamp_off>;
+    using goal_bound = lamps_left;
 };
+static_assert(has_goal_terms<lamps_off> && has_goal_terms<weighted> && !has_goal_terms<toy::domain>);
 
 TEST_CASE("model/goal_terms: each ground term's table holds its steps on every input") {
     const toy::instance in{.cells = 3};

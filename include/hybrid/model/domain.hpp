@@ -21,7 +21,8 @@
 // a state of depth t at makespan n when t + steps > n (search/states/bounds.hpp).
 // steps may take a third argument, const hybrid::enforced_checks<domain>&, to rely
 // on a check only where every state the search keeps passes it.
-// A goal bound may instead be a sum of terms, `using goal_bound = hybrid::sum_of<T...>;`:
+// A goal bound may instead be a sum of terms, `using goal_bound = hybrid::sum_of<T...>;`
+// (or a type derived from it):
 // each term reads fluents as a check does (split per object with `using per = ...;`)
 // and returns its part, static int steps(const instance&, int object, std::span<const
 // int> values) (or with a fourth argument, const hybrid::enforced_checks<domain>&); the
@@ -57,16 +58,12 @@ template <class D> constexpr bool has_goal_bound = requires { typename D::goal_b
 /// A goal bound written as the sum of its terms (see above).
 template <class... T> struct sum_of { using terms = list<T...>; };
 
-namespace detail {
-template <class B> struct is_sum_of : std::false_type {};
-template <class... T> struct is_sum_of<sum_of<T...>> : std::true_type {};
-} // namespace detail
-
-/// Whether D's goal bound is a sum of terms (hybrid::sum_of).
+/// Whether D's goal bound is a sum of terms: hybrid::sum_of, or a type derived from it.
 template <class D>
 constexpr bool has_goal_terms = [] {
-    if constexpr (has_goal_bound<D>)
-        return detail::is_sum_of<typename D::goal_bound>::value;
+    if constexpr (has_goal_bound<D>) return requires {
+            typename D::goal_bound::terms;
+        };
     else
         return false;
 }();
