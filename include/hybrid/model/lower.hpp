@@ -96,6 +96,23 @@ constexpr bool lists_ok = [] {
 
 template <class D> ground_problem lower_checked(const typename D::instance& in);
 
+/// What reader type R (a check, or a term of a goal bound) reads, one ground form per
+/// object of the set it is split on, appended to out with the given kind.
+template <class D, class R>
+void ground_reads(const layout<D>& lay, const typename D::instance& in, std::int32_t kind,
+                  std::vector<ground_check>& out) {
+    const int objects = object_count<check_split_t<R>>(in);
+    for (int o = 0; o < objects; ++o) {
+        ground_check gc{kind, o, {}, {}};
+        reads_context<D> r(lay, gc);
+        if constexpr (reads_object<D, R>)
+            R::reads(r, o);
+        else
+            R::reads(r);
+        out.push_back(std::move(gc));
+    }
+}
+
 } // namespace detail
 
 /// The ground problem of D on `in`. A domain that misses a rule (initial, goal,
@@ -199,35 +216,16 @@ template <class D> ground_problem detail::lower_checked(const typename D::instan
     std::int32_t kind = 0;
     for_each_type<typename D::checks>([&]<class C>(C*) {
         g.check_names.emplace_back(C::name);
-        int objects = object_count<check_split_t<C>>(in);
-        for (int o = 0; o < objects; ++o) {
-            ground_check gc{kind, o, {}, {}};
-            reads_context<D> r(lay, gc);
-            if constexpr (detail::reads_object<D, C>)
-                C::reads(r, o);
-            else
-                C::reads(r);
-            g.checks.push_back(std::move(gc));
-        }
-        ++kind;
+        detail::ground_reads<D, C>(lay, in, kind++, g.checks);
     });
     if constexpr (has_goal_terms<D>) {
         std::int32_t term = 0;
-        for_each_type<typename D::goal_bound::terms>([&]<class T>(T*) {
-            int objects = object_count<check_split_t<T>>(in);
-            for (int o = 0; o < objects; ++o) {
-                ground_check gt{term, o, {}, {}};
-                reads_context<D> r(lay, gt);
-                if constexpr (detail::reads_object<D, T>)
-                    T::reads(r, o);
-                else
-                    T::reads(r);
-                if (!gt.guards.empty())
-                    throw usage_error("a term of the goal bound declares a guard: a term reads inputs only");
-                g.goal_terms.push_back(std::move(gt));
-            }
-            ++term;
-        });
+        for_each_type<typename D::goal_bound::terms>(
+            [&]<class T>(T*) { detail::ground_reads<D, T>(lay, in, term++, g.goal_terms); });
+        for (const auto& gt : g.goal_terms)
+            if (!gt.guards.empty())
+                throw usage_error("term " + std::to_string(gt.kind) +
+                                  " of the goal bound declares a guard: a term reads inputs only");
     } else if constexpr (has_goal_bound<D>) {
         ground_check reads;
         reads_context<D> r(lay, reads);
