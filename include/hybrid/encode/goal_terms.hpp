@@ -74,10 +74,7 @@ private:
                     s.add_clause(c);
                 }
             }
-            for (std::size_t i = values.size(); i-- > 0;) {
-                if (++values[i] < gt.inputs[i].domain()) break;
-                values[i] = 0;
-            }
+            gt.advance(values, values.size());
         }
         return y;
     }

@@ -78,10 +78,7 @@ std::vector<goal_term_table> tabulate_goal_terms(const typename D::instance& in,
                 table.values[k] = v;
                 table.max = std::max(table.max, v);
             }
-            for (std::size_t i = values.size(); i-- > 0;) { // the next input, last fastest
-                if (++values[i] < gt.inputs[i].domain()) break;
-                values[i] = 0;
-            }
+            gt.advance(values, values.size());
         }
         out.push_back(std::move(table));
     }

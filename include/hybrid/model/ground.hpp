@@ -78,6 +78,15 @@ struct ground_check {
         }
         return k;
     }
+    /// Steps `values` to the next tuple of its first `digits` inputs, the last of them
+    /// fastest (the input space's order when digits is every input); after the last
+    /// tuple it wraps to all 0.
+    template <class Values> void advance(Values& values, std::size_t digits) const {
+        for (std::size_t i = digits; i-- > 0;) {
+            if (++values[i] < inputs[i].domain()) break;
+            values[i] = 0;
+        }
+    }
     /// Sets the irrelevant inputs to 0, so that equal situations share one cache entry.
     template <class Values> void canonicalize(Values& values) const {
         for (std::size_t i = 0; i < inputs.size(); ++i)

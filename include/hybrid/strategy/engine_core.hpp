@@ -20,6 +20,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string_view>
 #include <type_traits>
 #include <vector>
@@ -38,6 +39,7 @@
 #include "options.hpp"
 #include "policies.hpp"
 #include "pre.hpp"
+#include "table.hpp"
 
 namespace hybrid::strategy {
 
@@ -61,13 +63,14 @@ public:
     using solver_type = sat::solver<propagator_type>;
 
     /// Requires: hooks.interleave set iff Interleaves, hooks.judge set iff Vets,
-    /// hooks.names one label per check of D; the policies outlive the core.
+    /// hooks.names one label and hooks.choices one strategy per check of D; the policies
+    /// outlive the core.
     engine_core(const typename D::instance& in, const model::ground_problem& g, const solve_options& opt,
                 const composition_hooks& hooks)
         : in_(&in), g_(&g), opt_(opt), hooks_(hooks), start_(clock::now()), cache_(in, g, stats_),
           checks_of_kind_(g.check_names.size()) {
         assert((hooks.interleave != nullptr) == Interleaves && (hooks.judge != nullptr) == Vets);
-        assert(hooks.names || g.check_names.empty());
+        assert((hooks.names && hooks.choices) || g.check_names.empty());
         for (std::int32_t c = 0; c < static_cast<std::int32_t>(g.checks.size()); ++c)
             checks_of_kind_[g.checks[c].kind].push_back(c);
         for (std::size_t k = 0; k < g.check_names.size(); ++k)
@@ -280,12 +283,8 @@ private:
         if constexpr (has_goal_terms<D>) {
             if (!opt_.domain_bound) return nullptr;
             if (!goal_terms_) {
-                std::vector<bool> enforced;
-                for (std::size_t k = 0; k < g_->check_names.size(); ++k) {
-                    const auto kind = hooks_.choices ? hooks_.choices[k].kind : strategy_kind::none;
-                    enforced.push_back(kind == strategy_kind::pre || kind == strategy_kind::interleaved);
-                }
-                goal_terms_.emplace(*g_, model::tabulate_goal_terms<D>(*in_, *g_, std::move(enforced)));
+                const std::span<const strategy_choice> choices(hooks_.choices, g_->check_names.size());
+                goal_terms_.emplace(*g_, model::tabulate_goal_terms<D>(*in_, *g_, table_of(choices).enforced()));
             }
             return &*goal_terms_;
         } else {

@@ -76,12 +76,6 @@ std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const
     while (tail > 0 && gc.inputs[tail - 1].relevant_if < 0) --tail;
     std::uint64_t block = 1;
     for (std::size_t i = tail; i < values.size(); ++i) block *= static_cast<std::uint64_t>(gc.inputs[i].domain());
-    const auto advance = [&](std::size_t digits) { // the next tuple of values[0..digits), last fastest
-        for (std::size_t i = digits; i-- > 0;) {
-            if (++values[i] < gc.inputs[i].domain()) break;
-            values[i] = 0;
-        }
-    };
     for (std::uint64_t k = 0; k < space;) {
         if (k >= next) {
             check_limits();
@@ -96,13 +90,13 @@ std::vector<std::uint8_t> precompute_table(const typename D::instance& in, const
                 std::copy_n(table.begin() + static_cast<std::ptrdiff_t>(same), block,
                             table.begin() + static_cast<std::ptrdiff_t>(k));
                 k += block;
-                advance(tail);
+                gc.advance(values, tail);
                 continue;
             }
         }
         table[k] = cache.feasible_canonical_untimed(c, k, values);
         ++k;
-        advance(values.size());
+        gc.advance(values, values.size());
     }
     cache.add_time(c, std::chrono::duration<double>(clock::now() - t0).count());
     return table;
