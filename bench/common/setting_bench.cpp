@@ -8,6 +8,8 @@
 //                    (only the domains with an `implied` hook: manipulation)
 //   warm_learnts     a Replan restart's fresh solver takes the old one's learnt
 //                    clauses of low lbd (it changes only Replan: the others never restart)
+//   chronological    solve_options::decisions: activity (off) against chronological (on),
+//                    whatever the automatic choice would be
 // One line per instance, configuration, mode and seed:
 //   instance config mode seed plans off_s on_s off_conflicts on_conflicts
 // and a last line per configuration and mode with the geometric means of off_s/on_s
@@ -41,6 +43,8 @@ void set(hybrid::solve_options& opt, bool on) {
         opt.implied_clauses = on;
     else if (setting == "warm_learnts")
         opt.warm_learnts = on;
+    else if (setting == "chronological")
+        opt.decisions = on ? hybrid::decision_order::chronological : hybrid::decision_order::activity;
     else
         opt.action_priority = on;
 }
@@ -58,10 +62,9 @@ void compare(const typename P::instance_type& in, const std::string& name, const
 int main(int argc, char** argv) {
     setting = argc > 1 ? argv[1] : "";
     if (setting != "action_priority" && setting != "lift_nogoods" && setting != "implied_clauses" &&
-        setting != "warm_learnts") {
-        std::fprintf(stderr,
-                     "usage: setting_bench action_priority|lift_nogoods|implied_clauses|warm_learnts SEEDS TIMEOUT "
-                     "FILE...\n");
+        setting != "warm_learnts" && setting != "chronological") {
+        std::fprintf(stderr, "usage: setting_bench action_priority|lift_nogoods|implied_clauses|warm_learnts|"
+                             "chronological SEEDS TIMEOUT FILE...\n");
         return 2;
     }
     const auto args = bench::parse_off_on(argc - 1, argv + 1, "setting_bench SETTING");
@@ -69,8 +72,8 @@ int main(int argc, char** argv) {
     bench::print_off_on_header();
     for (const std::filesystem::path file : args.files) {
         const std::string name = file.stem().string();
-        if (name.rfind("ll-", 0) == 0) {
-            if (setting == "implied_clauses") continue; // legged states none
+        if (name.rfind("ll-", 0) == 0 || name.rfind("gl-", 0) == 0) { // public or generated legged
+            if (setting == "implied_clauses") continue;               // legged states none
             using legged::balance, legged::leg_reach;
             const auto in = legged::load_instance(file.string());
             compare<planner<legged::domain, Interleaved<leg_reach>, Interleaved<balance>>>(in, name, "all=int", args);

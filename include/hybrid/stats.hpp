@@ -34,6 +34,7 @@ struct statistics {
     double encode_seconds = 0, precompute_seconds = 0;
     std::uint64_t solves = 0, restarts = 0, decisions = 0, conflicts = 0, propagations = 0;
     std::uint64_t variables = 0, clauses = 0;
+    bool chronological = false; ///< the SAT search decided each step's actions in time order (solve_options::decisions)
     // state-space search (search/states)
     std::uint64_t states = 0, edges = 0, largest_layer = 0; ///< states generated and kept, steps between them
     double search_mb = 0;    ///< MiB of the search's state tables and edges at their largest

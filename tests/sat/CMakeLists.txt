@@ -1,6 +1,6 @@
 # One test file per component, mirroring include/hybrid/sat/.
 set(sat_tests propagate.cpp analyze.cpp heap.cpp restart.cpp reduce.cpp dimacs.cpp assumptions.cpp
-  search.cpp enumerate.cpp propagator.cpp)
+  search.cpp enumerate.cpp propagator.cpp decision_groups.cpp)
 if(TARGET hybrid-sat)
   list(APPEND sat_tests tool.cpp)
 endif()

@@ -1,8 +1,8 @@
 // strategy/engine.hpp: Replan's and Filter's refutations are true, a throwing
 // check stops the run with a check_error naming it, FIRST gives one plan, ALL
 // respects max_plans, a timeout gives partial statistics, Pre refuses an input
-// space that is too large, warm restarts, the action priority and the product
-// encoding change no plan.
+// space that is too large, warm restarts, the action priority, the decision order and
+// the product encoding change no plan.
 #include <catch2/catch.hpp>
 
 #include "legged/domain.hpp"
@@ -143,6 +143,43 @@ TEST_CASE("the action priority leaves the plans unchanged") {
         off_and_on<legged::domain>(legged_in, spec, priority);
         off_and_on<manipulation::domain>(manip_in, spec, priority);
     }
+}
+
+TEST_CASE("chronological decisions leave the plans unchanged; automatic takes them where the goal bound prunes") {
+    auto legged_in = legged::load_instance(instance_file("legged/ll-02.json"));
+    auto tiny_legged = legged::load_instance(reference_file("tiny/tl-02.json"));
+    auto manip_in = manipulation::load_instance(instance_file("manipulation/rm-02.json"));
+    const auto chronological = [](hybrid::solve_options& opt, bool on) {
+        opt.decisions = on ? decision_order::chronological : decision_order::activity;
+    };
+    const auto ordered = [](const auto& runs) {
+        CHECK_FALSE(runs.first.stats.chronological);
+        CHECK(runs.second.stats.chronological);
+    };
+    for (const std::string spec : {"all=int", "leg=pre,bal=int"})
+        ordered(off_and_on<legged::domain>(legged_in, spec, chronological));
+    for (const std::string spec : {"all=none", "all=filt", "all=repl", "leg=pre,bal=repl"})
+        ordered(off_and_on<legged::domain>(tiny_legged, spec, chronological));
+    for (const std::string spec : {"all=int", "all=pre", "all=repl"})
+        ordered(off_and_on<manipulation::domain>(manip_in, spec, chronological));
+
+    // Automatic: legged's goal bound is a sum of terms, so its SAT encoding carries it;
+    // manipulation's is not. Filter and Replan judge only total assignments.
+    const auto legged_auto = [&](const std::string& spec, hybrid::solve_options opt = {}) {
+        opt.mode = hybrid::mode::first;
+        return run_spec<legged::domain>(tiny_legged, spec, opt).stats.chronological;
+    };
+    CHECK(legged_auto("all=int"));
+    CHECK(legged_auto("leg=pre,bal=int"));
+    CHECK(legged_auto("all=none"));
+    CHECK_FALSE(legged_auto("all=repl"));
+    CHECK_FALSE(legged_auto("leg=pre,bal=filt"));
+    hybrid::solve_options no_bound;
+    no_bound.domain_bound = false;
+    CHECK_FALSE(legged_auto("all=int", no_bound));
+    hybrid::solve_options first;
+    first.mode = hybrid::mode::first;
+    CHECK_FALSE(run_spec<manipulation::domain>(manip_in, "all=int", first).stats.chronological);
 }
 
 TEST_CASE("the product encoding leaves the plans unchanged, with fewer variables") {

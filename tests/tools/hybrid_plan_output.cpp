@@ -58,6 +58,7 @@ TEST_CASE("hybrid-plan prints one JSON object with every statistics field", "[to
     for (const char* field : {"solves", "restarts", "decisions", "conflicts", "propagations", "variables", "clauses",
                               "encode_time", "precompute_time"})
         CHECK(j.at("search").at(field).is_number());
+    CHECK(j.at("search").at("chronological") == true); // legged's goal bound is in the encoding
 }
 
 TEST_CASE("hybrid-plan spells out the strategy of every check", "[tools][hybrid-plan]") {

@@ -65,6 +65,13 @@ template <class P> template <class Q> void solver<P>::adopt_learnts(const solver
     }
 }
 
+template <class P> void solver<P>::add_decision_group(std::span<const var> vars) {
+    assert(decision_level() == 0);
+    for (var v : vars)
+        if (v >= num_vars()) reserve_vars(v + 1);
+    groups_.add(vars);
+}
+
 template <class P> void solver<P>::raise_activity(var v, double a) {
     assert(decision_level() == 0);
     if (activity_[v] >= a) return;
@@ -80,19 +87,29 @@ template <class P> void solver<P>::raise_activity(var v, double a) {
 template <class P> void solver<P>::drop_fixed_from_order() {
     assert(decision_level() == 0);
     const std::size_t fixed = trail_.size();
+    if (!groups_.empty() && fixed != groups_fixed_) { // a group is scanned whole at each of its decisions
+        groups_.drop([&](var v) { return values_[lit::positive(v).code] != 0; });
+        groups_fixed_ = fixed;
+    }
     if (fixed - fixed_at_cleanup_ <= order_.size() / 8) return;
     order_.remove_if([&](var v) { return values_[lit::positive(v).code] != 0; }, activity_);
     fixed_at_cleanup_ = fixed;
 }
 
-/// Requires: every unassigned variable is in the heap (backtrack reinserts them).
+/// Requires: every unassigned variable is in the heap (backtrack reinserts them), and the
+/// decision groups' invariant holds (backtrack reopens their groups).
 /// A total assignment is known by the trail's length: the heap then holds assigned
 /// variables only, and popping each of them (a sift apiece) would find nothing. ALL
 /// reaches one total assignment per plan, so that was most of the decision cost of an
-/// enumeration; the entries stay, and later pops skip them as before.
+/// enumeration; the entries stay, and later pops skip them as before. The decision
+/// groups go first; a variable they decide stays in the heap, skipped when popped.
 template <class P> lit solver<P>::pick_branch() {
     assert(trail_.size() <= static_cast<std::size_t>(num_vars()));
     if (trail_.size() == static_cast<std::size_t>(num_vars())) return no_lit;
+    if (!groups_.empty()) {
+        const lit l = groups_.pick(values_.data(), activity_.data(), phase_.data());
+        if (l != no_lit) return l;
+    }
     while (!order_.empty()) {
         const var v = order_.pop(activity_);
         if (values_[lit::positive(v).code] == 0) return lit::make(v, phase_[v]);

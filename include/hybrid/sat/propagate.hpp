@@ -170,12 +170,13 @@ template <class P> void solver<P>::new_decision_level() {
 /// Requires: level >= 0.
 /// Ensures:  decision_level() == min(level, the old level); the assignments of the levels
 ///           above are undone (saving their phases), their variables are back in the order
-///           heap, and the whole remaining trail counts as propagated.
+///           heap and their decision groups open, and the whole remaining trail counts as
+///           propagated.
 template <class P> void solver<P>::backtrack(int level) {
     assert(level >= 0);
     if (decision_level() <= level) return;
     const std::size_t limit = static_cast<std::size_t>(trail_limits_[level]);
-    const bool save = config_.phase_saving;
+    const bool save = config_.phase_saving, has_groups = !groups_.empty();
     for (std::size_t i = trail_.size(); i-- > limit;) {
         const lit l = trail_[i];
         const var v = l.variable();
@@ -183,6 +184,7 @@ template <class P> void solver<P>::backtrack(int level) {
         values_[l.code ^ 1u] = 0;
         if (save) phase_[v] = l.negated();
         if (!order_.contains(v)) order_.insert(v, activity_);
+        if (has_groups) groups_.reopen(v);
     }
     trail_.shrink(limit);
     trail_limits_.resize(level);

@@ -29,6 +29,7 @@
 #include "buffer.hpp"
 #include "clause_arena.hpp"
 #include "config.hpp"
+#include "decision_groups.hpp"
 #include "heap.hpp"
 #include "propagator.hpp"
 #include "statistics.hpp"
@@ -92,6 +93,9 @@ public:
     template <class Q> void adopt_learnts(const solver<Q>& from, unsigned max_lbd);
     /// Raises v's activity to at least `a` (a prior for the decision order). Between solves.
     void raise_activity(var v, double a);
+    /// Decides the variables of `vars` before those of the activity order, after the groups
+    /// added before (decision_groups.hpp: a step's actions, in time order). Between solves.
+    void add_decision_group(std::span<const var> vars);
 
     // --- read state after a solve (search.hpp, assumptions.hpp) --------------------------------
     lbool model_value(var v) const { return static_cast<std::size_t>(v) < model_.size() ? model_[v] : lbool::undef; }
@@ -190,6 +194,8 @@ private:
     std::vector<std::uint8_t> phase_;  // per variable: 1 = negated (the saved or default phase)
     double clause_increment_ = 1;      // added to a bumped learnt clause's activity
     std::size_t fixed_at_cleanup_ = 0; // variables fixed at level 0 when order_ last dropped them
+    decision_groups groups_;           // decided before order_ (add_decision_group)
+    std::size_t groups_fixed_ = 0;     // variables fixed at level 0 when groups_ last dropped them
     void drop_fixed_from_order();      // at level 0
     void bump_var(var v);
     void bump_clause(clause_ref c);

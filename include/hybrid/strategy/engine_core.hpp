@@ -296,6 +296,7 @@ private:
         for (int t = states_; t <= n; ++t) {
             encoder_->extend_to(*solver_, t, n);
             if (t > 0 && opt_.action_priority) prioritise_actions(t - 1);
+            if (t > 0 && chronological()) decide_in_time_order(t - 1);
             add_state_constraints(*solver_, *encoder_, t, true);
             if constexpr (Interleaves) propagator_->add_state(*solver_, *encoder_, t);
         }
@@ -316,6 +317,31 @@ private:
     void prioritise_actions(int t) {
         const double prior = 1e-3 * (1.0 + 1.0 / (1.0 + t));
         for (std::int32_t a = 0; a < g_->num_actions; ++a) solver_->raise_activity(encoder_->action_var(t, a), prior);
+    }
+
+    /// Whether the SAT search decides the steps' actions in time order (decision_order).
+    /// Automatic: where the goal bound prunes each step's choice (its terms are in the
+    /// encoding) and no check waits for a total assignment, as Filter and Replan do, so
+    /// that a step is judged the moment it is chosen.
+    bool chronological() {
+        switch (opt_.decisions) {
+        case decision_order::chronological:
+            return true;
+        case decision_order::activity:
+            return false;
+        case decision_order::automatic:
+            break;
+        }
+        return !Vets && goal_terms() != nullptr;
+    }
+
+    /// Step t's actions are decided after those of steps 0..t-1 (the groups so far).
+    void decide_in_time_order(int t) {
+        std::vector<sat::var> actions(static_cast<std::size_t>(g_->num_actions));
+        for (std::int32_t a = 0; a < g_->num_actions; ++a)
+            actions[static_cast<std::size_t>(a)] = encoder_->action_var(t, a);
+        solver_->add_decision_group(actions);
+        stats_.chronological = true;
     }
 
     /// Blocks p in a fresh solver.

@@ -32,6 +32,15 @@ struct progress {
     double elapsed = 0;           ///< seconds since the run started
 };
 
+/// The order of the SAT search's decisions (solve_options::decisions).
+enum class decision_order : std::uint8_t {
+    /// chronological where the encoding carries the domain's goal bound (a sum of terms) and
+    /// every check is judged inside the search (no Filter or Replan); else activity.
+    automatic,
+    activity,      ///< EVSIDS alone: the generic CDCL order
+    chronological, ///< each step's actions before the later steps' (sat/decision_groups.hpp), then EVSIDS
+};
+
 struct solve_options {
     hybrid::mode mode = mode::first;
     std::uint64_t max_plans = 10000;                  ///< the cap of ALL (the paper's 10 000)
@@ -72,6 +81,12 @@ struct solve_options {
     /// measured on the benchmark domains it gains a little on ALL and loses on FIRST
     /// (docs/results.md, "Action priority").
     bool action_priority = false;
+    /// The SAT search's decision order: the same plans. Chronological extends a plan
+    /// step by step, as a forward search does; with the goal bound in the encoding every
+    /// step's choice is pruned at once by the states it can still reach the goal from,
+    /// and with the checks inside the search by the checks (docs/results.md,
+    /// "Chronological decisions").
+    decision_order decisions = decision_order::automatic;
     /// Use the domain's own admissible bound (a domain's `goal_bound`, model/domain.hpp):
     /// it prunes the state-space search besides the generic bound, and, written as a sum
     /// of terms (hybrid::sum_of), enters the SAT encoding as clauses

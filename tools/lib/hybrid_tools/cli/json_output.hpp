@@ -30,10 +30,16 @@ inline void write_statistics(json_object& out, const hybrid::statistics& s) {
                           {"time", c.seconds},       {"nogoods", c.nogoods}, {"lifted", c.lifted},
                           {"lookahead", c.lookahead}};
     out["checks"] = std::move(checks);
-    out["search"] = {
-        {"solves", s.solves},       {"restarts", s.restarts},          {"decisions", s.decisions},
-        {"conflicts", s.conflicts}, {"propagations", s.propagations},  {"variables", s.variables},
-        {"clauses", s.clauses},     {"encode_time", s.encode_seconds}, {"precompute_time", s.precompute_seconds}};
+    out["search"] = {{"solves", s.solves},
+                     {"restarts", s.restarts},
+                     {"decisions", s.decisions},
+                     {"conflicts", s.conflicts},
+                     {"propagations", s.propagations},
+                     {"variables", s.variables},
+                     {"clauses", s.clauses},
+                     {"encode_time", s.encode_seconds},
+                     {"precompute_time", s.precompute_seconds},
+                     {"chronological", s.chronological}};
 }
 
 } // namespace hybrid::cli
