@@ -5,7 +5,7 @@
 //   seeds legged|manipulation INSTANCE CONFIG first|all SEEDS TIMEOUT
 // CONFIG: none, int, pre, pre+int (legged), filt, repl; legged's pre precomputes L_leg
 // and leaves balance unchecked (its input space is too large). Prints one line
-// per seed: "SEED CPU_SECONDS PLANS CONFLICTS TIMED_OUT".
+// per seed: "SEED CPU_SECONDS PLANS CONFLICTS TIMED_OUT PROPAGATIONS".
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -40,8 +40,9 @@ template <class Planner, class Instance> int run(const Instance& in, bool all, i
         const std::clock_t t0 = std::clock();
         const hybrid::solve_result r = planner.solve(opt);
         const double cpu = double(std::clock() - t0) / CLOCKS_PER_SEC;
-        std::printf("%d %.4f %llu %llu %d\n", seed, cpu, static_cast<unsigned long long>(r.stats.plans),
-                    static_cast<unsigned long long>(r.stats.conflicts), r.stats.timed_out ? 1 : 0);
+        std::printf("%d %.4f %llu %llu %d %llu\n", seed, cpu, static_cast<unsigned long long>(r.stats.plans),
+                    static_cast<unsigned long long>(r.stats.conflicts), r.stats.timed_out ? 1 : 0,
+                    static_cast<unsigned long long>(r.stats.propagations));
     }
     return 0;
 }

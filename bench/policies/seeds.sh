@@ -38,19 +38,20 @@ if ((${#instances[@]} == 0)); then
   instances=("$root"/examples/legged/instances/ll-0*.json "$root"/examples/manipulation/instances/rm-0*.json)
 fi
 
-# summary BASE_OUT THIS_OUT: "geo_base geo_this finished timeouts mean_conflicts_base mean_conflicts_this"
+# summary BASE_OUT THIS_OUT: "geo_base geo_this finished timeouts mean_conflicts_base mean_conflicts_this
+# mean_propagations_base mean_propagations_this" (each line of an output: seeds.cpp's six fields)
 summary() {
   paste "$1" "$2" | awk '{
-    if ($5 || $10) { ++timeouts; next }
-    ++n; lb += log($2 + 0.005); lt += log($7 + 0.005); cb += $4; ct += $9
+    if ($5 || $11) { ++timeouts; next }
+    ++n; lb += log($2 + 0.005); lt += log($8 + 0.005); cb += $4; ct += $10; pb += $6; pt += $12
   } END {
-    if (n) printf "%.3f %.3f %d %d %.0f %.0f\n", exp(lb / n) - 0.005, exp(lt / n) - 0.005, n, timeouts, cb / n, ct / n
-    else printf "- - 0 %d - -\n", timeouts
+    if (n) printf "%.3f %.3f %d %d %.0f %.0f %.0f %.0f\n", exp(lb / n) - 0.005, exp(lt / n) - 0.005, n, timeouts, cb / n, ct / n, pb / n, pt / n
+    else printf "- - 0 %d - - - -\n", timeouts
   }'
 }
 
-echo "| instance | configuration | mode | seeds finished | timeouts | baseline CPU s | this CPU s | ratio | baseline conflicts | this conflicts |"
-echo "|---|---|---|---:|---:|---:|---:|---:|---:|---:|"
+echo "| instance | configuration | mode | seeds finished | timeouts | baseline CPU s | this CPU s | ratio | baseline conflicts | this conflicts | baseline propagations | this propagations |"
+echo "|---|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|"
 for inst in "${instances[@]}"; do
   name=$(basename "$inst" .json)
   if [[ $name == ll-* ]]; then
@@ -64,10 +65,10 @@ for inst in "${instances[@]}"; do
     for mode in first all; do
       "$work/seeds-base" "$domain" "$inst" "$config" "$mode" "$seeds" "$timeout" >"$work/base.out"
       "$work/seeds-this" "$domain" "$inst" "$config" "$mode" "$seeds" "$timeout" >"$work/this.out"
-      read -r gb gt n to cb ct <<<"$(summary "$work/base.out" "$work/this.out")"
+      read -r gb gt n to cb ct pb pt <<<"$(summary "$work/base.out" "$work/this.out")"
       ratio=-
       [[ $gb == - ]] || ratio=$(awk -v b="$gb" -v t="$gt" 'BEGIN { printf "%.2f", (b + 0.005) / (t + 0.005) }')
-      echo "| $name | ${config^^} | $mode | $n | $to | $gb | $gt | $ratio | $cb | $ct |"
+      echo "| $name | ${config^^} | $mode | $n | $to | $gb | $gt | $ratio | $cb | $ct | $pb | $pt |"
     done
   done
 done
