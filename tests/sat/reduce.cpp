@@ -1,5 +1,6 @@
 // Learnt-clause reduction (sat/reduce.hpp): core clauses and reasons survive, the worse
-// half of the local clauses goes, and references survive the compaction.
+// half of the local clauses goes, references survive the compaction, and the compaction
+// leaves the clauses before the first garbage one in place.
 #include <catch2/catch.hpp>
 
 #include "sat/internals.hpp"
@@ -46,6 +47,30 @@ TEST_CASE("reduce keeps core clauses and reasons, halves the local tier", "[sat]
     unsigned core_left = 0;
     for (clause_ref c : after) core_left += internals::arena(s).lbd(c) <= 2;
     CHECK(core_left == core.size());
+}
+
+TEST_CASE("compaction moves only the clauses after the first garbage one", "[sat][reduce]") {
+    clause_arena arena;
+    std::vector<clause_ref> refs;
+    for (int i = 0; i < 5; ++i) {
+        const std::vector<lit> c{lit::positive(3 * i), lit::positive(3 * i + 1), lit::negative(3 * i + 2)};
+        refs.push_back(arena.allocate(c, true, 3));
+    }
+    CHECK(arena.first_garbage() == arena.total_words());
+    arena.mark_garbage(refs[3]);
+    arena.mark_garbage(refs[1]);
+    CHECK(arena.first_garbage() == refs[1]);
+    std::vector<std::pair<clause_ref, clause_ref>> moved;
+    arena.compact([&](clause_ref from, clause_ref to) { moved.push_back({from, to}); });
+    // refs[0] stays where it was and is not forwarded; refs[2] and refs[4] move down.
+    REQUIRE(moved.size() == 2);
+    CHECK(moved[0] == std::pair{refs[2], refs[1]});
+    CHECK(moved[1] == std::pair{refs[4], refs[1] + (refs[2] - refs[1])});
+    CHECK(arena.literal(refs[0], 0) == lit::positive(0));
+    CHECK(arena.literal(moved[0].second, 0) == lit::positive(6));
+    CHECK(arena.literal(moved[1].second, 0) == lit::positive(12));
+    CHECK(arena.wasted_words() == 0);
+    CHECK(arena.first_garbage() == arena.total_words());
 }
 
 TEST_CASE("frequent reductions keep the search correct", "[sat][reduce]") {

@@ -111,7 +111,11 @@ public:
         assert(!garbage(c));
         words_[c + flags_word] |= garbage_bit;
         wasted_ += header_words + size(c);
+        first_garbage_ = std::min<std::size_t>(first_garbage_, c);
     }
+    /// The first clause marked garbage (total_words() when none): compaction moves no
+    /// clause before it.
+    std::size_t first_garbage() const { return std::min(first_garbage_, words_.size()); }
     float activity(clause_ref c) const {
         assert(names_clause(c));
         return std::bit_cast<float>(words_[c + activity_word]);
@@ -127,7 +131,8 @@ public:
     std::uint32_t* data() { return words_.data(); }
 
     /// Moves the live clauses to the front, in order, and calls forward(old, new) for
-    /// each of them; after this, every reference not forwarded is invalid.
+    /// each of those after first_garbage(), which all move; after this, every reference
+    /// to them not forwarded is invalid, and the references before first_garbage() stay.
     /// Ensures: no clause is garbage; wasted_words() == 0, and the arena shrank by exactly
     ///          the words that were wasted.
     template <class Forward> void compact(Forward&& forward) {
@@ -135,8 +140,8 @@ public:
 #ifndef NDEBUG
         const std::size_t live_words = words_.size() - wasted_;
 #endif
-        std::size_t to = 0;
-        for (std::size_t from = 0; from < words_.size();) {
+        std::size_t to = first_garbage();
+        for (std::size_t from = to; from < words_.size();) {
             const std::size_t length = header_words + words_[from + size_word];
             if (!(words_[from + flags_word] & garbage_bit)) {
                 if (to != from)
@@ -148,6 +153,7 @@ public:
         }
         words_.resize(to);
         wasted_ = 0;
+        first_garbage_ = no_garbage;
         assert(words_.size() == live_words);
     }
 
@@ -178,8 +184,10 @@ public:
 #endif
 
 private:
+    static constexpr std::size_t no_garbage = ~std::size_t{0};
     std::vector<std::uint32_t> words_;
     std::size_t wasted_ = 0;
+    std::size_t first_garbage_ = no_garbage; // the lowest reference marked garbage since the last compaction
 };
 
 } // namespace hybrid::sat

@@ -65,32 +65,31 @@ template <class P> void solver<P>::collect_garbage() {
     for (auto& list : watches_)
         std::erase_if(list, [this](const watcher& w) { return !w.is_binary() && arena_.garbage(w.clause); });
     std::erase_if(learnts_, [this](clause_ref c) { return arena_.garbage(c); });
-    // Compaction keeps the clause order, so a forwarding table indexed by old offsets
-    // is rebuilt only for live headers; it is a flat vector reused across reductions.
+    // Compaction keeps the clause order and moves nothing before the first garbage
+    // clause (the encoding's clauses, mostly: learnt ones come later), so a forwarding
+    // table indexed by old offsets covers only the moved part; it is a flat vector
+    // reused across reductions.
     std::vector<clause_ref>& forward = reduce_candidates_;
 #ifndef NDEBUG
     constexpr clause_ref not_forwarded = ~clause_ref{0}; // a reference to garbage, or to no header
 #else
     constexpr clause_ref not_forwarded = 0;
 #endif
-    forward.assign(arena_.total_words(), clause_ref{not_forwarded});
-    arena_.compact([&](clause_ref from, clause_ref to) { forward[from] = to; });
+    const auto moved = static_cast<clause_ref>(arena_.first_garbage());
+    forward.assign(arena_.total_words() - moved, clause_ref{not_forwarded});
+    arena_.compact([&](clause_ref from, clause_ref to) { forward[from - moved] = to; });
+    auto forwarded = [&](clause_ref& c) {
+        if (c < moved) return;
+        c = forward[c - moved];
+        assert(c != not_forwarded); // a reference to garbage (a reason: a deleted one)
+    };
     for (auto& list : watches_)
         for (watcher& w : list)
-            if (!w.is_binary()) {
-                w.clause = forward[w.clause];
-                assert(w.clause != not_forwarded);
-            }
-    for (clause_ref& c : learnts_) {
-        c = forward[c];
-        assert(c != not_forwarded);
-    }
+            if (!w.is_binary()) forwarded(w.clause);
+    for (clause_ref& c : learnts_) forwarded(c);
     for (lit l : trail_) {
         std::uint32_t& r = vars_[l.variable()].reason;
-        if (r != reason_none && !is_binary_reason(r)) {
-            r = forward[r];
-            assert(r != not_forwarded); // a reason was deleted
-        }
+        if (r != reason_none && !is_binary_reason(r)) forwarded(r);
     }
     forward.clear();
 }
