@@ -49,19 +49,19 @@ TEST_CASE("a group gives its most active variable, true until one is true, then 
     CHECK(g.pick(a.values.data(), activity.data(), phase.data()) == lit::positive(2)); // x1 is true: the saved phase
 }
 
-TEST_CASE("dropping fixed variables keeps the groups and their order", "[sat][groups]") {
+TEST_CASE("dropping fixed variables keeps the groups, their order and a true one", "[sat][groups]") {
     decision_groups g;
     g.add(std::vector<var>{0, 1});
     g.add(std::vector<var>{2});
     g.add(std::vector<var>{3, 4});
-    g.drop([](var v) { return v == 0 || v == 2; });
+    g.drop([](var v) -> std::int8_t { return v == 0 ? 1 : v == 2 ? -1 : 0; }); // x0 true, x2 false for good
     REQUIRE(g.size() == 3);
     assignment a(5);
     const std::vector<double> activity(5, 0.0);
     const std::vector<std::uint8_t> phase(5, 1);
-    a.set(0, true); // fixed, dropped: the first group has no true variable left to see
-    CHECK(g.pick(a.values.data(), activity.data(), phase.data()) == lit::positive(1));
-    a.set(1, true);
+    a.set(0, true); // dropped, but the group remembers it was true: x1 by its saved phase
+    CHECK(g.pick(a.values.data(), activity.data(), phase.data()) == lit::negative(1));
+    a.set(1, false);
     a.set(2, false);
     CHECK(g.pick(a.values.data(), activity.data(), phase.data()) == lit::positive(3)); // the empty group is skipped
     g.reopen(2); // no longer in a group: nothing to reopen

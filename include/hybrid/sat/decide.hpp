@@ -88,7 +88,7 @@ template <class P> void solver<P>::drop_fixed_from_order() {
     assert(decision_level() == 0);
     const std::size_t fixed = trail_.size();
     if (!groups_.empty() && fixed != groups_fixed_) { // a group is scanned whole at each of its decisions
-        groups_.drop([&](var v) { return values_[lit::positive(v).code] != 0; });
+        groups_.drop([&](var v) { return values_[lit::positive(v).code]; });
         groups_fixed_ = fixed;
     }
     if (fixed - fixed_at_cleanup_ <= order_.size() / 8) return;

@@ -7,8 +7,9 @@
 // with its saved phase. So the search extends a plan from its first step on, as a
 // forward state-space search does, and learns as CDCL does.
 //
-// Invariant (`open`): every group before open() has all of its variables assigned.
-// Backtracking keeps it by reopening the group of each variable it unassigns.
+// Invariant (open_holds): every group before the open one (open_, the first group that
+// may have an unassigned variable) has all of its variables assigned. Backtracking keeps
+// it by reopening the group of each variable it unassigns.
 #include <algorithm>
 #include <cassert>
 #include <cstdint>
@@ -34,6 +35,7 @@ public:
             vars_.push_back(v);
         }
         begin_.push_back(static_cast<std::uint32_t>(vars_.size()));
+        fixed_true_.push_back(0);
     }
 
     /// v was unassigned: its group may give decisions again.
@@ -50,7 +52,7 @@ public:
         assert(open_holds(values));
         for (; open_ < size(); ++open_) {
             var best = -1;
-            bool some_true = false;
+            bool some_true = fixed_true_[open_] != 0;
             for (std::uint32_t i = begin_[open_]; i < begin_[open_ + 1]; ++i) {
                 const var v = vars_[i];
                 const std::int8_t x = values[lit::positive(v).code];
@@ -62,42 +64,41 @@ public:
         return no_lit;
     }
 
-    /// Drops the variables that `fixed` says are assigned for good (at level 0); the
-    /// groups stay, possibly empty.
-    template <class Fixed> void drop(Fixed&& fixed) {
+    /// Drops the variables assigned for good (at level 0): `value(v)` > 0 true, < 0 false,
+    /// 0 unassigned. The groups stay, possibly empty, and a group keeps knowing that one
+    /// of its variables is true.
+    template <class Value> void drop(Value&& value) {
         std::uint32_t j = 0, from = 0;
         for (std::size_t g = 0; g < size(); ++g) {
             const std::uint32_t to = begin_[g + 1];
-            for (std::uint32_t i = from; i < to; ++i)
-                if (fixed(vars_[i]))
-                    group_of_[vars_[i]] = -1;
-                else
+            for (std::uint32_t i = from; i < to; ++i) {
+                const std::int8_t x = value(vars_[i]);
+                if (x == 0) {
                     vars_[j++] = vars_[i];
+                    continue;
+                }
+                group_of_[vars_[i]] = -1;
+                if (x > 0) fixed_true_[g] = 1;
+            }
             from = to;
             begin_[g + 1] = j;
         }
         vars_.resize(j);
     }
 
-    /// The invariant: the groups before open() are assigned (for assert).
+    /// The invariant: the groups before the open one are assigned (for assert).
     bool open_holds(const std::int8_t* values) const {
         for (std::uint32_t i = 0; i < begin_[std::min<std::size_t>(open_, size())]; ++i)
             if (values[lit::positive(vars_[i]).code] == 0) return false;
         return true;
     }
 
-    void clear() {
-        vars_.clear();
-        begin_.assign(1, 0);
-        group_of_.clear();
-        open_ = 0;
-    }
-
 private:
-    std::vector<var> vars_;               // the groups back to back
-    std::vector<std::uint32_t> begin_{0}; // group g is vars_[begin_[g], begin_[g + 1])
-    std::vector<std::int32_t> group_of_;  // per variable: its group, or -1
-    std::uint32_t open_ = 0;              // the first group that may have an unassigned variable
+    std::vector<var> vars_;                // the groups back to back
+    std::vector<std::uint32_t> begin_{0};  // group g is vars_[begin_[g], begin_[g + 1])
+    std::vector<std::int32_t> group_of_;   // per variable: its group, or -1
+    std::vector<std::uint8_t> fixed_true_; // per group: a variable dropped by drop() was true
+    std::uint32_t open_ = 0;               // the first group that may have an unassigned variable
 };
 
 } // namespace hybrid::sat
